@@ -1,0 +1,22 @@
+# Table of contents (Jupyter Book 1); paths relative to the top level, no extension
+format: jb-book
+root: book/preface
+parts:
+  - caption: "Paper 1: a wave model for the tyre belt"
+    chapters:
+      - file: book/regimes
+      - file: book/equations_of_motion
+      - file: book/dispersion
+      - file: book/mobility
+  - caption: Exercises
+    chapters:
+      - file: exercises/regimes
+      - file: exercises/equations_of_motion
+      - file: exercises/dispersion
+      - file: exercises/mobility
+  - caption: Appendices
+    chapters:
+      - file: book/nomenclature
+      - file: book/errata
+      - file: book/claims
+      - file: book/references

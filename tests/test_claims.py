@@ -1,0 +1,61 @@
+"""The claims ledger: verdicts computed from the package, never typed."""
+
+import json
+from dataclasses import replace
+
+import pytest
+
+from tyrewave import claims
+from tyrewave.__main__ import main
+
+
+def test_every_claim_evaluates_to_a_finite_value_and_a_verdict():
+    verdicts = claims.ledger()
+    assert len(verdicts) == len(claims.CLAIMS) >= 20
+    for v in verdicts:
+        assert v.model_value == v.model_value  # not NaN
+        assert isinstance(v.agrees, bool)
+
+
+def test_ids_are_unique_and_chapters_known():
+    ids = [c.id for c in claims.CLAIMS]
+    assert len(ids) == len(set(ids))
+    assert {c.chapter for c in claims.CLAIMS} <= {"regimes", "dispersion", "mobility"}
+
+
+def test_disagreements_carry_an_explanation():
+    for v in claims.ledger():
+        if not v.agrees:
+            assert v.claim.note, v.claim.id
+
+
+@pytest.mark.parametrize(
+    "kind, paper, tol, value, expected",
+    [("about", 60.0, 0.2, 71.0, True), ("about", 60.0, 0.2, 73.0, False),
+     ("at_least", 100.0, 0, 99.0, False), ("at_most", 0.5, 0, 0.4, True),
+     ("within", (1.0, 2.0), 0, 2.5, False), ("order_of", 1000.0, 2.0, 1900.0, True),
+     ("order_of", 1000.0, 2.0, 450.0, False), ("angle", -45.0, 10.0, -27.0, False)],
+)
+def test_the_verdict_follows_the_value(kind, paper, tol, value, expected):
+    claim = replace(claims.CLAIMS[0], kind=kind, paper_value=paper, tolerance=tol, model=lambda: value)
+    assert claims._judge(claim, value)[0] is expected
+
+
+def test_verdict_is_recomputed_from_the_model():
+    c = claims.CLAIMS[0]
+    moved = replace(c, model=lambda: c.model() * 10)
+    assert claims._judge(moved, moved.model())[0] is False
+
+
+def test_cli_claims_json(capsys):
+    assert main(["claims", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert {d["verdict"] for d in data} <= {"agrees", "disagrees"}
+    assert len(data) == len(claims.CLAIMS)
+
+
+def test_markdown_table_has_a_row_per_claim_and_a_note_per_explanation():
+    verdicts = claims.ledger("mobility")
+    lines = claims.markdown_table(verdicts).splitlines()
+    assert sum(line.startswith("| P1") for line in lines) == len(verdicts)
+    assert sum(line[:1].isdigit() for line in lines) == sum(bool(v.claim.note) for v in verdicts)

@@ -1,0 +1,56 @@
+"""Figure specs, rendering, CSV export and the command line."""
+
+import csv
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from tyrewave import TABLE_1, belt, figures
+from tyrewave.__main__ import main
+
+
+@pytest.mark.parametrize("fig_id", sorted(figures.FIGURES))
+def test_every_figure_has_curves_on_its_axis(fig_id):
+    spec = figures.figure(fig_id)
+    assert spec.id == fig_id
+    for c in spec.curves:
+        assert c.y.shape == spec.x.shape
+        assert np.any(np.isfinite(c.y))
+
+
+def test_figure_curves_are_the_package_values():
+    spec = figures.p1_fig8()
+    w = 2 * np.pi * spec.x
+    assert_allclose(spec.curve("input mobility modulus, m = 0").y, np.abs(belt.input_mobility(w, TABLE_1)))
+    assert_allclose(spec.curve("transfer mobility modulus at 1 m, m = 0").y,
+                    np.abs(belt.transfer_mobility(w, TABLE_1, 1.0)))
+
+
+def test_bending_pattern_has_rotation_equal_to_slope_and_shear_pattern_has_little():
+    spec = figures.p1_fig3()
+    bending = [c for c in spec.curves if c.panel == 0]
+    shear = [c for c in spec.curves if c.panel == 1]
+    assert_allclose(bending[1].y, bending[2].y, atol=0.1)  # beta ~ dw/dx: thin-beam bending
+    assert np.max(np.abs(shear[1].y)) < 0.2 * np.max(np.abs(shear[2].y))  # beta << dw/dx: shear
+
+
+def test_unknown_figure_id():
+    with pytest.raises(ValueError, match="unknown figure id"):
+        figures.figure("P9-9")
+
+
+def test_cli_writes_png_and_csv(tmp_path):
+    png, out = tmp_path / "f.png", tmp_path / "f.csv"
+    assert main(["figure", "P1-4", "--png", str(png), "--csv", str(out)]) == 0
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    rows = list(csv.reader(out.open()))
+    spec = figures.figure("P1-4")
+    assert rows[0] == ["frequency_Hz"] + [f"{c.label} [{c.unit}]" for c in spec.curves]
+    assert len(rows) == 1 + spec.x.size
+    assert_allclose(float(rows[5][4]), spec.curves[3].y[4], rtol=1e-9)
+
+
+def test_cli_writes_all_figures(tmp_path):
+    assert main(["figures", "--out", str(tmp_path)]) == 0
+    assert sorted(p.stem for p in tmp_path.glob("*.png")) == sorted(figures.FIGURES)

@@ -1,0 +1,45 @@
+"""Explorers without a browser: move a control, check the plotted data."""
+
+from dataclasses import replace
+
+import numpy as np
+from numpy.testing import assert_allclose
+
+from tyrewave import TABLE_1, BAR, belt, figures, widgets
+
+
+def test_tension_slider_moves_the_tension_curve_to_the_right_values():
+    ex = widgets.dispersion_explorer()
+    before = ex.lines[3].get_ydata().copy()
+    ex.controls["tension_kN"].value = 30.0  # 1 bar on R = 0.3 m
+    assert "1.00 bar" in ex.status.value
+    expected = belt.wavenumbers(2 * np.pi * ex.f, replace(TABLE_1, tension=1.0 * BAR * TABLE_1.radius))[:, 0]
+    assert_allclose(ex.lines[3].get_ydata(), np.abs(expected.real))
+    assert not np.allclose(before, ex.lines[3].get_ydata())
+
+
+def test_sidewall_and_rotary_inertia_controls_reach_the_mobility():
+    ex = widgets.mobility_explorer()
+    ex.controls["sidewall_on"].value = True
+    ex.controls["sidewall_stiffness"].value = 1e5
+    ex.controls["rotary_inertia_on"].value = False
+    b = replace(ex.belt(), rotary_inertia=0.0)
+    expected = np.abs(belt.input_mobility(2 * np.pi * ex.f, b, sidewall_stiffness=1e5))
+    assert_allclose(ex.lines[0].get_ydata(), expected)
+    assert ex.image.value[:4] == b"\x89PNG"
+
+
+def test_reset_restores_the_paper_curves():
+    ex = widgets.mobility_explorer()
+    ex.controls["shear_loss"].value = 0.4
+    ex.controls["shear_stiffness"].value = 1e6
+    ex.reset()
+    ref = figures.p1_fig8(TABLE_1, ex.f)
+    for line, curve in zip(ex.lines, ref.curves):
+        assert_allclose(line.get_ydata(), curve.y, rtol=1e-12)
+
+
+def test_the_controls_start_at_the_paper_belt():
+    ex = widgets.dispersion_explorer()
+    assert ex.belt() == TABLE_1
+    assert ex.sidewall_stiffness() == 0.0

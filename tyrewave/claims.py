@@ -1,0 +1,351 @@
+"""The claims ledger: every checkable number in the papers' text, set beside the model's.
+
+Each entry says where the statement stands, what it says, the paper's value,
+how the model's value is computed (a function of the package, evaluated when
+the ledger is built) and the tolerance that the statement's wording is taken
+to mean. The verdict is computed, never typed.
+
+Tolerance policy, fixed before any model value was looked at:
+
+* ``ABOUT`` (20 %): "about", "approximately", a value read off a figure;
+* ``ARITHMETIC`` (1 %): a number the text computes from others;
+* ``ORDER_OF`` (a factor 2): "of the order of";
+* ``PURELY_REAL`` (10 degrees): a mobility said to be real;
+* ``EQUAL_PARTS`` (10 degrees about -45): "equal real and imaginary parts".
+
+A statement about a frequency band is evaluated at the band's geometric
+centre. Inequalities ("dominates below 100 Hz") are checked as inequalities.
+"""
+
+from dataclasses import dataclass, replace
+from typing import Callable
+
+import numpy as np
+
+from . import belt as _belt
+from .parameters import BAR, TABLE_1, belt_tension_from_pressure
+
+__all__ = ["Claim", "Verdict", "CLAIMS", "ledger", "markdown_table", "method_table", "SPEED_OF_SOUND_AIR"]
+
+ABOUT = 0.20
+ARITHMETIC = 0.01
+ORDER_OF = 2.0
+PURELY_REAL = 10.0
+EQUAL_PARTS = 10.0
+
+#: Speed of sound in air at 20 degC [m/s], for P1 section 1 and 2.3.
+SPEED_OF_SOUND_AIR = 343.0
+#: Longitudinal modulus and density of P1 Table 1, for P1 (15) [N/m^2], [kg/m^3].
+E_X, RHO = 3.2e8, 1.6e3
+
+
+def _hz(f):
+    return 2 * np.pi * np.asarray(f, dtype=float)
+
+
+def _centre(f_lo, f_hi):
+    return float(np.sqrt(f_lo * f_hi))
+
+
+def _lossless(belt=TABLE_1):
+    return replace(belt, bending_loss_factor=0.0, shear_loss_factor=0.0, tension_loss_factor=0.0)
+
+
+def _log_slope(f, belt, root=0):
+    """d ln Re k / d ln omega of a root at f [Hz], by a centred difference of 1 %."""
+    k = _belt.wavenumbers(_hz([f / 1.01, f * 1.01]), belt)[:, root].real
+    return float(np.log(k[1] / k[0]) / np.log(1.01**2))
+
+
+def _phase_deg(f, belt=TABLE_1):
+    return float(np.degrees(np.angle(_belt.input_mobility(_hz(f), belt))))
+
+
+def _max_travelling_speed(belt=TABLE_1):
+    w = _hz(np.geomspace(10, 1e4, 400))
+    k = _belt.wavenumbers(w, belt)
+    travelling = (k.real > 0) & (np.abs(k.imag) < k.real)
+    return float(np.max(np.where(travelling, w[:, None] / k.real, 0.0)))
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One checkable statement of a paper."""
+
+    id: str  #: short stable identifier, e.g. "P1-2.3-tension-speed"
+    chapter: str  #: the book chapter that shows it
+    where: str  #: paper, section, equation or figure
+    statement: str  #: what the paper says, quoted or closely paraphrased
+    paper_value: object  #: the paper's number (or (low, high) for a range)
+    unit: str
+    kind: str  #: "about", "at_least", "at_most", "within", "order_of", "angle"
+    tolerance: float  #: relative, factor, or degrees, by kind
+    model: Callable[[], float]  #: computes the model's value from the package
+    how: str  #: how the model value is computed
+    note: str = ""  #: the explanation of a disagreement, or a caveat
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """A claim with the model's value and the computed verdict."""
+
+    claim: Claim
+    model_value: float
+    agrees: bool
+    deviation: str  #: the measure compared with the tolerance, in words
+
+    def as_dict(self):
+        c = self.claim
+        return {
+            "id": c.id, "chapter": c.chapter, "where": c.where, "statement": c.statement,
+            "paper_value": c.paper_value, "unit": c.unit, "model_value": self.model_value,
+            "kind": c.kind, "tolerance": c.tolerance, "how": c.how,
+            "verdict": "agrees" if self.agrees else "disagrees", "deviation": self.deviation,
+            "note": c.note,
+        }
+
+
+def _judge(claim, value):
+    p, tol, kind = claim.paper_value, claim.tolerance, claim.kind
+    if kind == "about":
+        rel = (value - p) / p
+        return abs(rel) <= tol, f"{rel:+.0%} (tolerance {tol:.0%})"
+    if kind == "order_of":
+        ratio = value / p
+        return 1 / tol <= ratio <= tol, f"ratio {ratio:.2f} (tolerance factor {tol:g})"
+    if kind == "at_least":
+        return value >= p, f"{value:.4g} >= {p:.4g}"
+    if kind == "at_most":
+        return value <= p, f"{value:.4g} <= {p:.4g}"
+    if kind == "within":
+        lo, hi = p
+        return lo <= value <= hi, f"{value:.4g} in [{lo:.4g}, {hi:.4g}]"
+    if kind == "angle":
+        d = value - p
+        return abs(d) <= tol, f"{d:+.1f} deg (tolerance {tol:g} deg)"
+    raise ValueError(f"unknown claim kind {kind!r}")
+
+
+CLAIMS = (
+    Claim(
+        "P1-1-horn-frequency", "regimes", "P1 section 1",
+        "At frequencies of the order of 1 kHz the acoustic half-wavelength corresponds to the belt width.",
+        1000.0, "Hz", "order_of", ORDER_OF,
+        lambda: SPEED_OF_SOUND_AIR / (2 * TABLE_1.width),
+        "c_air / (2 b) with c_air = 343 m/s, b = 0.16 m",
+    ),
+    Claim(
+        "P1-2.2-bending-slope", "dispersion", "P1 section 2.2, Figure 4",
+        "Below 1 kHz a bending wave occurs: root 1 increases in proportion to omega^(1/2) (no tension).",
+        0.5, "-", "about", ABOUT,
+        lambda: _log_slope(_centre(10, 1000), replace(TABLE_1, tension=0.0)),
+        "d ln Re k1 / d ln omega at 100 Hz, untensioned belt",
+    ),
+    Claim(
+        "P1-2.2-shear-slope", "dispersion", "P1 section 2.2, Figure 4",
+        "Above 1.5 kHz the shear wave, whose wavenumber is proportional to frequency, supersedes bending.",
+        1.0, "-", "about", ABOUT,
+        lambda: _log_slope(_centre(1500, 10000), replace(TABLE_1, tension=0.0)),
+        "d ln Re k1 / d ln omega at 3.9 kHz, untensioned belt",
+    ),
+    Claim(
+        "P1-2.2-bending-shear", "dispersion", "P1 section 2.2, Figure 4",
+        "Bending below 1 kHz, shear above 1.5 kHz: the transition lies between them.",
+        (1000.0, 1500.0), "Hz", "within", 0.0,
+        lambda: _belt.crossover_frequencies(TABLE_1)["bending-shear"],
+        "k_b = k_s: omega = S / sqrt(mu B)",
+    ),
+    Claim(
+        "P1-2.2-rotational-cut-on", "dispersion", "P1 section 2.2, Figure 4",
+        "The rotational wave (real root 2) cuts on at 1.5 kHz.",
+        1500.0, "Hz", "about", ABOUT,
+        lambda: _belt.rotational_cut_on(TABLE_1),
+        "constant term of (17) zero: omega = sqrt(S / rho I), S = 3e5 N/m",
+        "sqrt(S/rho I) with the 1 kHz shear stiffness gives 2.18 kHz; 1.5 kHz would need "
+        "S = 1.4e5 N/m, below all three Table 1 values. The conclusions say 'about 2 kHz'.",
+    ),
+    Claim(
+        "P1-2.3-tension-from-pressure", "dispersion", "P1 section 2.3, eq. (21)",
+        "A tyre of 0.3 m radius at 2 bar gives N_x = 5.4e4 N/m.",
+        5.4e4, "N/m", "about", ARITHMETIC,
+        lambda: float(belt_tension_from_pressure(2 * BAR, 0.3)),
+        "N_x = P R with P = 2e5 Pa, R = 0.3 m",
+        "2e5 Pa x 0.3 m = 6.0e4 N/m; Table 1 gives 5.9e4 N/m. An arithmetic slip.",
+    ),
+    Claim(
+        "P1-2.3-tension-speed", "dispersion", "P1 section 2.3, eq. (22)",
+        "For the chosen parameters, the speed of a tension wave is approximately 60 m/s.",
+        60.0, "m/s", "about", ABOUT,
+        lambda: float(np.sqrt(TABLE_1.tension / TABLE_1.mass_per_area)),
+        "c_t = sqrt(N_x / mu_x), Table 1",
+    ),
+    Claim(
+        "P1-2.3-tension-dominates-200", "dispersion", "P1 section 2.3, Figure 4",
+        "The tension wave dominates below 200 Hz.",
+        200.0, "Hz", "about", ABOUT,
+        lambda: _belt.crossover_frequencies(TABLE_1)["tension-bending"],
+        "k_t = k_b: omega = N / sqrt(mu B)",
+    ),
+    Claim(
+        "P1-2.3-phase-speed-tension", "dispersion", "P1 section 2.3, Figure 6",
+        "The tension wave travels with a phase speed of about 60 m/s below 200 Hz.",
+        60.0, "m/s", "about", ABOUT,
+        lambda: float(_belt.phase_speed(_hz(_centre(10, 200)), TABLE_1)[0]),
+        "omega / Re k1 at 45 Hz, Table 1 with losses",
+    ),
+    Claim(
+        "P1-2.3-phase-speed-bending", "dispersion", "P1 section 2.3, Figure 6",
+        "Between 200 Hz and 4 kHz the bending wave dominates with a phase speed of about 100 m/s.",
+        100.0, "m/s", "about", ABOUT,
+        lambda: float(_belt.phase_speed(_hz(_centre(200, 4000)), TABLE_1)[0]),
+        "omega / Re k1 at 894 Hz",
+    ),
+    Claim(
+        "P1-2.3-phase-speed-shear", "dispersion", "P1 section 2.3, Figure 6",
+        "Above 4 kHz the shear wave (root 1) travels at approximately 200 m/s.",
+        200.0, "m/s", "about", ABOUT,
+        lambda: float(_belt.phase_speed(_hz(_centre(4000, 10000)), TABLE_1)[0]),
+        "omega / Re k1 at 6.3 kHz",
+        "Root 1 tends to the shear speed sqrt(S/mu) = 137 m/s; 200 m/s is nearer the mean of "
+        "the shear and rotational speeds.",
+    ),
+    Claim(
+        "P1-2.3-phase-speed-rotational", "dispersion", "P1 section 2.3, Figure 6",
+        "Above 4 kHz the rotational wave (root 2) travels at approximately 200 m/s.",
+        200.0, "m/s", "about", ABOUT,
+        lambda: float(_belt.phase_speed(_hz(_centre(4000, 10000)), TABLE_1)[1]),
+        "omega / Re k2 at 6.3 kHz",
+        "Root 2 tends to sqrt(B / rho I) = 258 m/s from above.",
+    ),
+    Claim(
+        "P1-2.3-untensioned-slower", "dispersion", "P1 section 2.3, Figure 6",
+        "Without tension the wave speed below 200 Hz is rather slower (than the 60 m/s tension wave).",
+        60.0, "m/s", "at_most", 0.0,
+        lambda: float(_belt.phase_speed(_hz(_centre(10, 200)), replace(TABLE_1, tension=0.0))[0]),
+        "omega / Re k1 at 45 Hz, tension = 0",
+    ),
+    Claim(
+        "P1-2.3-subsonic", "dispersion", "P1 section 2.3",
+        "All the wave speeds are less than the speed of sound in air.",
+        SPEED_OF_SOUND_AIR, "m/s", "at_most", 0.0,
+        _max_travelling_speed,
+        "largest omega / Re k of a travelling root (Re k > |Im k|), 10 Hz - 10 kHz",
+        "True of root 1 (at most 150 m/s) and of root 2 well above its cut-on; just above its "
+        "2.2 kHz cut-on the rotational wave's phase speed is supersonic (it is infinite at "
+        "cut-on, as for any waveguide mode), while its group speed is small.",
+    ),
+    Claim(
+        "P1-3-real-below-100", "mobility", "P1 section 3, Figure 8",
+        "The input mobility is purely real below 100 Hz, where the tension wave dominates.",
+        0.0, "deg", "angle", PURELY_REAL,
+        lambda: _phase_deg(_centre(10, 100)),
+        "arg Y_input at 32 Hz",
+        "The loss factor 0.15 on the tension alone gives -4.3 deg (a damped string); bending, "
+        "whose crossover is at 227 Hz, adds the rest. With tension_loss_factor = 0 the phase is "
+        "smaller; the chapter shows it.",
+    ),
+    Claim(
+        "P1-3-equal-parts", "mobility", "P1 section 3, Figure 8, eq. (36)",
+        "Between 100 and 2000 Hz the infinite bending beam gives equal real and imaginary parts.",
+        -45.0, "deg", "angle", EQUAL_PARTS,
+        lambda: _phase_deg(_centre(100, 2000)),
+        "arg Y_input at 447 Hz",
+        "The tension-bending (227 Hz) and bending-shear (1.15 kHz) crossovers are only a factor "
+        "5 apart, so no frequency is bending-controlled alone: the phase reaches about -27 deg, "
+        "not the -45 deg of (36).",
+    ),
+    Claim(
+        "P1-3-real-above-2000", "mobility", "P1 section 3, Figure 8",
+        "The input mobility is purely real above 2000 Hz, where the shear wave dominates.",
+        0.0, "deg", "angle", PURELY_REAL,
+        lambda: _phase_deg(_centre(2000, 10000)),
+        "arg Y_input at 4.5 kHz",
+    ),
+    Claim(
+        "P1-3-transfer-half", "mobility", "P1 section 3, Figure 8",
+        "By 500 Hz the transfer mobility at 1 m is less than half the input mobility.",
+        0.5, "-", "at_most", 0.0,
+        lambda: float(
+            abs(_belt.transfer_mobility(_hz(500), TABLE_1, 1.0) / _belt.input_mobility(_hz(500), TABLE_1))
+        ),
+        "|Y(1 m)| / |Y(0)| at 500 Hz",
+    ),
+    Claim(
+        "P1-6-tension-below-100", "dispersion", "P1 section 6",
+        "Tension waves tend to dominate below 100 Hz.",
+        100.0, "Hz", "at_least", 0.0,
+        lambda: _belt.crossover_frequencies(TABLE_1)["tension-bending"],
+        "tension-bending crossover, which must lie at or above 100 Hz",
+    ),
+    Claim(
+        "P1-6-shear-above-2000", "dispersion", "P1 section 6",
+        "Shear waves dominate above 2 kHz.",
+        2000.0, "Hz", "at_most", 0.0,
+        lambda: _belt.crossover_frequencies(TABLE_1)["bending-shear"],
+        "bending-shear crossover, which must lie at or below 2 kHz",
+    ),
+    Claim(
+        "P1-6-rotational-2k", "dispersion", "P1 section 6",
+        "There is also a rotational wave that cuts in at about 2 kHz.",
+        2000.0, "Hz", "about", ABOUT,
+        lambda: _belt.rotational_cut_on(TABLE_1),
+        "omega = sqrt(S / rho I)",
+    ),
+    Claim(
+        "P1-6-rotational-longitudinal", "dispersion", "P1 section 6, eq. (15)",
+        "The rotational wave travels at speeds close to that of a longitudinal wave.",
+        float(np.sqrt(E_X / RHO)), "m/s", "about", ABOUT,
+        lambda: float(np.sqrt(TABLE_1.bending_stiffness / TABLE_1.rotary_inertia)),
+        "c_c = sqrt(B / rho I) against c_l = sqrt(E_x / rho) = 447 m/s",
+        "Equal only for a symmetric homogeneous section, as P1 (15) says; the treaded belt's "
+        "rho I (neutral axis in the wires) makes c_c = 258 m/s, 42 % below c_l.",
+    ),
+)
+
+
+def ledger(chapter=None):
+    """Evaluate the claims (all, or one chapter's) and compute their verdicts.
+
+    Returns
+    -------
+    list of Verdict
+    """
+    out = []
+    for c in CLAIMS:
+        if chapter is None or c.chapter == chapter:
+            v = float(c.model())
+            ok, dev = _judge(c, v)
+            out.append(Verdict(c, v, bool(ok), dev))
+    return out
+
+
+def _fmt(v):
+    if isinstance(v, tuple):
+        return " - ".join(_fmt(x) for x in v)
+    return f"{v:.3g}"
+
+
+def markdown_table(verdicts):
+    """The verdicts as a Markdown table (where, statement, paper, model, verdict), then the notes."""
+    rows = ["| where | the paper says | paper | model | verdict |", "|---|---|---|---|---|"]
+    notes = []
+    for v in verdicts:
+        c = v.claim
+        unit = "" if c.unit == "-" else f" {c.unit}"
+        mark = "agrees" if v.agrees else "**disagrees**"
+        ref = ""
+        if c.note:
+            notes.append(f"{len(notes) + 1}. {c.where}: {c.note}")
+            ref = f" (note {len(notes)})"
+        rows.append(
+            f"| {c.where} | {c.statement} | {_fmt(c.paper_value)}{unit} | {_fmt(v.model_value)}{unit} "
+            f"| {mark}: {v.deviation}{ref} |"
+        )
+    return "\n".join(rows + ([""] + notes if notes else []))
+
+
+def method_table(verdicts):
+    """How each model value is computed, by claim id, as a Markdown table."""
+    rows = ["| claim | how the model value is computed |", "|---|---|"]
+    rows += [f"| `{v.claim.id}` | {v.claim.how} |" for v in verdicts]
+    return "\n".join(rows)

@@ -1,0 +1,157 @@
+"""Symbolic derivations of P1's equations, each set beside the printed form.
+
+The book shows these steps; the tests assert that what is derived equals what
+is implemented and where it differs from what is printed. Time convention
+``exp(+i omega t)``, waves ``exp(-i k x)`` (:mod:`tyrewave.conventions`).
+"""
+
+from functools import lru_cache
+
+import sympy as sp
+
+__all__ = [
+    "symbols",
+    "equation_8",
+    "equation_17",
+    "foundation_terms",
+    "line_force_solution",
+    "equation_34_printed",
+]
+
+
+@lru_cache(maxsize=None)
+def symbols():
+    """The symbols of P1 section 2, as a dict (positive where physical)."""
+    names = "B S N mu rhoI omega b"
+    B, S, N, mu, rhoI, omega, b = sp.symbols(names, positive=True)
+    return {
+        "B": B, "S": S, "N": N, "mu": mu, "rhoI": rhoI, "omega": omega, "b": b,
+        "k": sp.Symbol("k"), "x": sp.Symbol("x", real=True), "K": sp.Symbol("K"),
+        "F": sp.Symbol("F"), "k1": sp.Symbol("k_1"), "k2": sp.Symbol("k_2"),
+    }
+
+
+def _harmonic_system(with_foundation):
+    """P1 (3)-(7) [and (9)] for w = W e^{-ikx}, beta = Bt e^{-ikx}: two linear equations."""
+    s = symbols()
+    B, S, N, mu, rhoI, w, k, K = (s[n] for n in ("B", "S", "N", "mu", "rhoI", "omega", "k", "K"))
+    W, Bt = sp.symbols("W beta")
+    d = -sp.I * k  # d/dx of exp(-i k x)
+    alpha = d * W - Bt  # (5)
+    Q = S * alpha  # (7)
+    M = -B * d * Bt  # (6)
+    foundation = K * W if with_foundation else 0  # 2 K_s / b per area, (9) with i omega Z_s = 2 K_s
+    vertical = sp.expand(d * Q + N * d**2 * W - (-(w**2) * mu * W + foundation))  # (3), (9)
+    rotational = sp.expand(Q - d * M - (-(w**2) * rhoI * Bt))  # (4)
+    return vertical, rotational, W, Bt
+
+
+def _dispersion(with_foundation):
+    vertical, rotational, W, Bt = _harmonic_system(with_foundation)
+    A = sp.Matrix([[vertical.coeff(W), vertical.coeff(Bt)], [rotational.coeff(W), rotational.coeff(Bt)]])
+    return sp.expand(A.det())
+
+
+def equation_8():
+    """P1 (8), derived and printed, both as polynomials in k (w = W e^{-ikx}).
+
+    Returns
+    -------
+    derived, printed : sympy.Expr
+        ``derived`` is the determinant of (3)-(7) divided so that its k^4
+        coefficient is ``-(1 + N/S)`` as in (8); ``printed`` is (8) with
+        d/dx -> -i k. Their difference simplifies to 0.
+    """
+    s = symbols()
+    B, S, N, mu, rhoI, w, k = (s[n] for n in ("B", "S", "N", "mu", "rhoI", "omega", "k"))
+    det = _dispersion(False)
+    lead = sp.Poly(det, k).coeff_monomial(k**4)
+    derived = sp.expand(det * (-(1 + N / S)) / lead)
+    printed = (
+        -(k**4) * (1 + N / S)
+        + (-(k**2)) * (N / B - w**2 * rhoI / B * (1 + N / S) - mu * w**2 / S)
+        + (mu * w**2 / B - w**4 * rhoI * mu / (S * B))
+    )
+    return derived, sp.expand(printed)
+
+
+def _characteristic():
+    s = symbols()
+    B, S, N, mu, rhoI, w = (s[n] for n in ("B", "S", "N", "mu", "rhoI", "omega"))
+    return {"Phi": N / S, "chi": N / B, "ks2": w**2 * mu / S, "kc2": w**2 * rhoI / B, "kb4": w**2 * mu / B}
+
+
+def equation_17():
+    """P1 (17): what substituting w = W e^{-ikx} into (16) gives, and what is printed.
+
+    Returns
+    -------
+    from_16, printed : sympy.Expr
+        Both normalised to the k^4 coefficient ``1 + Phi``. ``from_16 - printed``
+        is ``-2 (k_b^4 - k_s^2 k_c^2 - K/B)``: the printed constant term has the
+        wrong sign (the foundation written with K = i omega Z_s / b).
+    """
+    s = symbols()
+    k, K, B = s["k"], s["K"], s["B"]
+    c = _characteristic()
+    const = c["kb4"] - c["ks2"] * c["kc2"] - K / B
+    mid = c["chi"] - (1 + c["Phi"]) * c["kc2"] - c["ks2"]
+    # (16) with d^2/dx^2 -> -k^2, d^4/dx^4 -> k^4, then multiplied by -1
+    from_16 = -(-(k**4) * (1 + c["Phi"]) + (-(k**2)) * mid + const)
+    printed = k**4 * (1 + c["Phi"]) + k**2 * mid + const
+    return sp.expand(from_16), sp.expand(printed)
+
+
+def foundation_terms():
+    """The dispersion relation with the sidewall foundation, derived from (3)-(7), (9).
+
+    Returns
+    -------
+    dict
+        ``"derived"``: the determinant normalised to k^4 coefficient 1 + Phi;
+        ``"paper"``: (17) with its sign corrected, foundation only as -K/B in
+        the constant (P1 (10)); ``"difference"``: derived - paper, which is
+        ``K k^2 / S - K omega^2 rho I / (B S)``.
+    """
+    s = symbols()
+    k, K, B, S, N = s["k"], s["K"], s["B"], s["S"], s["N"]
+    det = _dispersion(True)
+    lead = sp.Poly(det, k).coeff_monomial(k**4)
+    derived = sp.expand(det * (1 + N / S) / lead)
+    paper, _ = equation_17()
+    return {"derived": derived, "paper": paper, "difference": sp.simplify(derived - paper)}
+
+
+def line_force_solution():
+    """Solve the line-force problem of P1 section 3 symbolically, (23)-(33).
+
+    Two free waves ``W_p e^{-i k_p x}`` in ``x > 0`` with the rotation of (25);
+    boundary conditions at ``x = 0``: beta = 0 (28) and
+    ``(S + N) dw/dx = -F/2`` (27) with (5), (7).
+
+    Returns
+    -------
+    sympy.Expr
+        The velocity ``i omega w(x)`` for x >= 0, in terms of k_1, k_2.
+    """
+    s = symbols()
+    B, S, N, rhoI, w, x, F, k1, k2 = (s[n] for n in ("B", "S", "N", "rhoI", "omega", "x", "F", "k1", "k2"))
+    W1, W2 = sp.symbols("W_1 W_2")
+    beta = lambda kp, Wp: -sp.I * kp * S * Wp / (S + B * kp**2 - w**2 * rhoI)  # from (4)-(7)
+    eqs = [
+        sp.Eq(beta(k1, W1) + beta(k2, W2), 0),  # (28)
+        sp.Eq((S + N) * (-sp.I * k1 * W1 - sp.I * k2 * W2), -F / 2),  # (27) with beta(0) = 0
+    ]
+    sol = sp.solve(eqs, [W1, W2], dict=True)[0]
+    return sp.I * w * (sol[W1] * sp.exp(-sp.I * k1 * x) + sol[W2] * sp.exp(-sp.I * k2 * x))
+
+
+def equation_34_printed():
+    """P1 (34) as printed, with k_cx^2 = omega^2 rho I / B."""
+    s = symbols()
+    B, S, N, rhoI, w, x, F, k1, k2 = (s[n] for n in ("B", "S", "N", "rhoI", "omega", "x", "F", "k1", "k2"))
+    kc2 = w**2 * rhoI / B
+    return (w * F / (2 * (S + N) * (k1**2 - k2**2))) * (
+        (1 / k1) * ((k1**2 - kc2) + S / B) * sp.exp(-sp.I * k1 * x)
+        - (1 / k2) * ((k2**2 - kc2) + S / B) * sp.exp(-sp.I * k2 * x)
+    )

@@ -1,0 +1,100 @@
+"""The papers' errors found so far, each with its evidence and the test that guards it.
+
+The book's errata appendix renders this list; the evidence named here is
+computed there (sympy, numbers from the package), and each ``test`` would fail
+if the package used the printed form.
+"""
+
+from dataclasses import dataclass
+
+__all__ = ["Erratum", "ERRATA"]
+
+
+@dataclass(frozen=True)
+class Erratum:
+    id: str
+    where: str  #: paper, section, equation
+    printed: str  #: what the paper prints (LaTeX)
+    corrected: str  #: what the package implements (LaTeX)
+    evidence: str  #: why, in words
+    test: str  #: the test (module::function) that fails with the printed form
+
+
+ERRATA = (
+    Erratum(
+        "P1-eq17-sign", "P1 section 2.1, eq. (17)",
+        r"k^4(1+\Phi) + k^2(\dots) + \left(k_{bx}^4 - k_{sx}^2k_{cx}^2 - \tfrac{i\omega Z_s}{bB_x}\right) = 0",
+        r"k^4(1+\Phi) + k^2(\dots) - \left(k_{bx}^4 - k_{sx}^2k_{cx}^2 - \tfrac{i\omega Z_s}{bB_x}\right) = 0",
+        "Substituting w = W exp(-ikx) into (16) turns d^4/dx^4 into k^4 and d^2/dx^2 into -k^2; "
+        "multiplying by -1 to make the k^4 coefficient positive flips the constant term too. With the "
+        "printed sign a tensionless Euler beam would obey k^4 = -k_b^4 and carry no propagating wave, "
+        "against the paper's own Figure 4.",
+        "tests/test_derivations.py::test_printed_equation_17_has_the_constant_term_sign_wrong",
+    ),
+    Erratum(
+        "P1-eq10-foundation", "P1 section 2.1, eqs. (9)-(10), (16)-(17)",
+        r"\dots + w\left(\frac{\mu_x\omega^2}{B_x} - \frac{i\omega Z_s}{bB_x} - \dots\right) = 0",
+        r"\dots + k^2\frac{K}{S_x} + \frac{K}{B_x}\left(1 - \frac{\omega^2\rho I}{S_x}\right),\quad K = \frac{i\omega Z_s}{b} = \frac{2K_s}{b}",
+        "Eliminating the bending rotation from (3)-(7) with the foundation of (9) gives two more "
+        "terms than (10): K k^2/S and -K omega^2 rho I/(B S). They vanish for a belt rigid in "
+        "shear; for the paper's belt on P2's sidewalls they are small (K/S is a few m^-2 against "
+        "k^2 of order 10^2-10^4 m^-2) but they are what the equations of motion give. The package "
+        "implements the derived form and offers the paper's as form='paper'.",
+        "tests/test_derivations.py::test_paper_form_misses_the_foundation_coupling_terms",
+    ),
+    Erratum(
+        "P1-eq18-units", "P1 section 2.2, eq. (18)",
+        r"c_B = \sqrt{\omega\left(\frac{B_x}{\mu_x}\right)^{1/4}}",
+        r"c_B = \sqrt{\omega}\left(\frac{B_x}{\mu_x}\right)^{1/4}",
+        "The printed form has units m^(1/2) s^(-3/4), not m/s. From (12), c_B = omega/k_b = "
+        "omega^(1/2) (B/mu)^(1/4).",
+        "tests/test_errata.py::test_bending_phase_speed_is_sqrt_omega_times_fourth_root",
+    ),
+    Erratum(
+        "P1-eq2-moment", "P1 section 2.1, eq. (2)",
+        r"M = -B_x\frac{\partial^2 w}{\partial x^2}",
+        r"M = -B_x\frac{\partial \beta_x}{\partial x}\quad\text{(eq. (6))}",
+        "In a Timoshenko beam the moment follows the bending rotation beta, not the total slope; "
+        "(2) is the Euler-Bernoulli special case alpha = 0. The paper uses (6) from then on.",
+        "tests/test_derivations.py::test_equation_8_follows_from_equations_1_to_7",
+    ),
+    Erratum(
+        "P1-eq30-kc", "P1 section 3, eq. (30)",
+        r"\alpha_x = \frac{B_x}{S_x}\sum_p k_p^2\beta_{px}",
+        r"\alpha_x = \frac{B_x}{S_x}\sum_p (k_p^2 - k_{cx}^2)\beta_{px}",
+        "From (24), S alpha = (B k^2 - omega^2 rho I) beta for each wave. (25) and (31)-(34) "
+        "carry the k_cx^2 correctly; only (30) drops it.",
+        "tests/test_errata.py::test_shear_angle_follows_equation_24_not_30",
+    ),
+    Erratum(
+        "P1-eq35-symbol", "P1 section 3, eq. (35)",
+        r"\frac{\dot w}{F} = \frac{k_{rx}}{2\omega\mu_x}",
+        r"\frac{\dot w}{F} = \frac{k_{tx}}{2\omega\mu_x} = \frac{1}{2\sqrt{N_x\mu_x}}",
+        "The asymptote is that of the tensioned string: the tension wavenumber k_tx of (11).",
+        "tests/test_belt.py::test_string_input_mobility_is_equation_35",
+    ),
+    Erratum(
+        "P1-eq21-arithmetic", "P1 section 2.3, after eq. (21)",
+        r"N_x = PR = 5.4\times10^4\ \mathrm{N/m}\ \ (P = 2\ \mathrm{bar},\ R = 0.3\ \mathrm{m})",
+        r"N_x = PR = 2\times10^5 \times 0.3 = 6.0\times10^4\ \mathrm{N/m}",
+        "An arithmetic slip; Table 1's 5.9e4 N/m is consistent with 6.0e4. The preset keeps Table 1.",
+        "tests/test_errata.py::test_tension_from_pressure",
+    ),
+    Erratum(
+        "P1-table1-radius", "P1 Table 1, note",
+        r"\text{belt diameter } R = 0.3\ \mathrm{m}",
+        r"\text{belt radius } R = 0.3\ \mathrm{m}",
+        "Section 2.3 uses R = 0.3 m as the radius in N = PR, which reproduces Table 1's tension; a "
+        "car tyre belt of 0.3 m diameter would be far too small.",
+        "tests/test_errata.py::test_tension_from_pressure",
+    ),
+    Erratum(
+        "P1-fig4-cut-on", "P1 section 2.2, Figure 4",
+        r"f_{\text{rotational cut-on}} = 1.5\ \mathrm{kHz}",
+        r"f = \frac{1}{2\pi}\sqrt{\frac{S_x}{\rho I}} = 2.18\ \mathrm{kHz}\ (S_x = 3\times10^5\ \mathrm{N/m})",
+        "The rotational wave cuts on where the constant term of (17) vanishes. With the paper's "
+        "parameters this is 2.18 kHz; 1.5 kHz needs S_x = 1.4e5 N/m, below all three Table 1 values. "
+        "The conclusions' 'about 2 kHz' agrees with the model. See the claims ledger.",
+        "tests/test_belt.py::test_cut_on_is_where_root_two_vanishes",
+    ),
+)

@@ -1,0 +1,384 @@
+"""One function per reproduced figure, by figure id, and their rendering and CSV export.
+
+A figure function returns a :class:`FigureSpec`: the curves exactly as
+plotted, on one x axis. :func:`render` draws a spec with matplotlib in the
+paper's line styles (black and grey only, so a greyscale print keeps them
+apart); :func:`write_csv` writes the same curves. Nothing here computes
+physics: it calls :mod:`tyrewave.belt`.
+"""
+
+import csv
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from . import belt as _belt
+from .parameters import TABLE_1
+
+__all__ = [
+    "Curve", "FigureSpec", "FIGURES", "figure", "render", "write_csv",
+    "p1_fig3", "p1_fig4", "p1_fig6", "p1_fig8", "frequency_axis",
+]
+
+#: Line styles of the papers' captions: solid, long dash, short dash, dash-dot, dotted.
+SOLID, DASHED, SHORT_DASH, DASH_DOT, DOTTED = "-", (0, (8, 4)), (0, (3, 3)), "-.", ":"
+
+
+def frequency_axis(f_min=10.0, f_max=1.0e4, n=400):
+    """Logarithmic frequency axis [Hz] of the reproduced spectra."""
+    return np.geomspace(f_min, f_max, n)
+
+
+@dataclass(frozen=True)
+class Curve:
+    """One plotted curve: legend label, unit, y values, matplotlib style, panel."""
+
+    label: str
+    unit: str
+    y: np.ndarray
+    style: dict = field(default_factory=dict)
+    panel: int = 0
+
+    @property
+    def column(self):
+        """The CSV column name: the legend entry with its unit."""
+        return f"{self.label} [{self.unit}]"
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """A reproduced figure as data: the x axis and the curves on it."""
+
+    id: str
+    title: str
+    x_name: str  #: CSV name of the x column, e.g. "frequency_Hz"
+    x: np.ndarray
+    curves: tuple
+    xlabel: str
+    ylabel: str
+    xscale: str = "log"
+    yscale: str = "log"
+    ylim: tuple = None
+    panels: int = 1
+    kind: str = "lines"  #: "lines", or "beam" for the deformation patterns of P1-3
+    panel_titles: tuple = ()
+
+    def curve(self, label):
+        """The curve with this legend label."""
+        for c in self.curves:
+            if c.label == label:
+                return c
+        raise KeyError(label)
+
+
+def _style(ls, color="black", lw=1.4):
+    return {"linestyle": ls, "color": color, "linewidth": lw}
+
+
+def p1_fig4(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0):
+    """P1 Figure 4: wavenumbers of a belt without sidewall, with and without tension.
+
+    Curves [rad/m] against frequency [Hz]: root 1 real, no tension; root 2
+    imaginary (magnitude), no tension; root 2 real, with tension (P1: "with or
+    without"); root 1 real, with tension. ``belt`` supplies the tension.
+    """
+    f = frequency_axis() if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    k0 = _belt.wavenumbers(w, replace(belt, tension=0.0), sidewall_stiffness=sidewall_stiffness)
+    kt = _belt.wavenumbers(w, belt, sidewall_stiffness=sidewall_stiffness)
+    curves = (
+        Curve("root 1, real, no tension", "rad/m", np.abs(k0[:, 0].real), _style(DASHED)),
+        Curve("root 2, imaginary, no tension", "rad/m", np.abs(k0[:, 1].imag), _style(DOTTED)),
+        Curve("root 2, real, with tension", "rad/m", np.abs(kt[:, 1].real), _style(DASH_DOT)),
+        Curve("root 1, real, with tension", "rad/m", np.abs(kt[:, 0].real), _style(SOLID)),
+    )
+    return FigureSpec(
+        "P1-4", "Wavenumbers for a belt without a sidewall", "frequency_Hz", f, curves,
+        "Frequency [Hz]", "Wavenumber [rad/m]", ylim=(0.1, 1000.0),
+    )
+
+
+def _travelling(k, w):
+    """Phase speed omega / Re k where the root travels (Re k > |Im k|), NaN elsewhere."""
+    ok = (k.real > 0) & (np.abs(k.imag) < k.real)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(ok, w / k.real, np.nan)
+
+
+def p1_fig6(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0):
+    """P1 Figure 6: phase speeds of the travelling waves [m/s].
+
+    Root 1 without and with tension, root 2 (with or without tension). A
+    root is drawn only where it travels, ``Re k > |Im k|``.
+    """
+    f = frequency_axis() if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    k0 = _belt.wavenumbers(w, replace(belt, tension=0.0), sidewall_stiffness=sidewall_stiffness)
+    kt = _belt.wavenumbers(w, belt, sidewall_stiffness=sidewall_stiffness)
+    curves = (
+        Curve("root 1, real, no tension", "m/s", _travelling(k0[:, 0], w), _style(DASHED)),
+        Curve("root 1, real, with tension", "m/s", _travelling(kt[:, 0], w), _style(SOLID)),
+        Curve("root 2, real, with tension", "m/s", _travelling(kt[:, 1], w), _style(DASH_DOT)),
+    )
+    return FigureSpec(
+        "P1-6", "Phase speeds of travelling waves", "frequency_Hz", f, curves,
+        "Frequency [Hz]", "Phase speed [m/s]", yscale="linear", ylim=(0.0, 400.0),
+    )
+
+
+def p1_fig8(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, distance=1.0, asymptotes=False):
+    """P1 Figure 8, its m = 0 curves: input mobility modulus and real part, transfer at 1 m.
+
+    Mobility per width [m s^-1 / (N m^-1)], P1 (34). With ``asymptotes`` the
+    string, bending and shear mobilities (35)-(37) are drawn too (grey).
+    """
+    f = frequency_axis() if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    y0 = _belt.input_mobility(w, belt, sidewall_stiffness=sidewall_stiffness)
+    yx = _belt.transfer_mobility(w, belt, distance, sidewall_stiffness=sidewall_stiffness)
+    unit = "m/s/(N/m)"
+    curves = [
+        Curve("input mobility modulus, m = 0", unit, np.abs(y0), _style(DASHED)),
+        Curve("input mobility real part, m = 0", unit, y0.real, _style(SHORT_DASH)),
+        Curve(f"transfer mobility modulus at {distance:g} m, m = 0", unit, np.abs(yx), _style(SOLID)),
+    ]
+    if asymptotes:
+        grey = lambda ls: _style(ls, color="0.55", lw=1.0)
+        if belt.tension > 0:
+            curves.append(Curve("string asymptote (35)", unit, np.abs(_belt.string_mobility(w, belt)), grey(DOTTED)))
+        curves.append(Curve("bending asymptote (36)", unit, np.abs(_belt.bending_mobility(w, belt)), grey(DASH_DOT)))
+        if np.isfinite(belt.shear_stiffness):
+            curves.append(Curve("shear asymptote (37)", unit, np.abs(_belt.shear_mobility(w, belt)), grey(SHORT_DASH)))
+    return FigureSpec(
+        "P1-8", "Input and transfer mobility per width of the belt (m = 0)", "frequency_Hz", f,
+        tuple(curves), "Frequency [Hz]", "Mobility per width [m s$^{-1}$ / (N m$^{-1}$)]",
+        ylim=(1e-10, 1e-2),
+    )
+
+
+#: The three waves of P1 Figure 3: (panel title, tension, frequency [Hz], root index).
+FIG3_WAVES = (
+    ("(a) bending wave: root 1 at 50 Hz, no tension", 0.0, 50.0, 0),
+    ("(b) shear wave: root 1 at 8 kHz", None, 8000.0, 0),
+    ("(c) rotational wave: root 2 at 8 kHz", None, 8000.0, 1),
+)
+
+
+def p1_fig3(belt=TABLE_1, n=241):
+    """P1 Figure 3: bending, shear and rotational deformation, from the model's own waves.
+
+    For each wave, the lossless root at the listed frequency, its displacement
+    ``w = Re exp(-i k x)`` over two wavelengths and its bending rotation
+    ``beta = Re((beta/w) exp(-i k x))`` from :func:`tyrewave.belt.rotation_ratio`.
+    x is in wavelengths; w is normalised to 1, beta to the slope scale
+    ``k |w|`` so that beta = dw/dx (no shear) reads as equal curves.
+    """
+    lossless = replace(belt, bending_loss_factor=0.0, shear_loss_factor=0.0, tension_loss_factor=0.0)
+    x = np.linspace(0.0, 2.0, n)
+    curves = []
+    for i, (title, tension, fq, root) in enumerate(FIG3_WAVES):
+        b = lossless if tension is None else replace(lossless, tension=tension)
+        w = 2 * np.pi * fq
+        k = _belt.wavenumbers(w, b)[root].real
+        ratio = _belt.rotation_ratio(w, b, k)
+        phase = np.exp(-2j * np.pi * x)
+        scale = max(1.0, abs(ratio) / k)
+        curves.append(Curve(f"{title}: displacement w", "-", (phase / scale).real, _style(SOLID), i))
+        curves.append(Curve(f"{title}: rotation beta/k", "-", (ratio / k * phase / scale).real, _style(DASHED), i))
+        curves.append(Curve(f"{title}: slope (dw/dx)/k", "-", (-1j * phase / scale).real, _style(DOTTED, "0.5"), i))
+    return FigureSpec(
+        "P1-3", "Deformation patterns of the waves", "x_per_wavelength", x, tuple(curves),
+        "x / wavelength [-]", "normalised amplitude [-]", xscale="linear", yscale="linear",
+        panels=3, kind="beam", panel_titles=tuple(t for t, *_ in FIG3_WAVES),
+    )
+
+
+#: Figure id -> function, for the command line and the book.
+FIGURES = {"P1-3": p1_fig3, "P1-4": p1_fig4, "P1-6": p1_fig6, "P1-8": p1_fig8}
+
+
+def figure(fig_id, **kwargs):
+    """The spec of a reproduced figure by its id (``"P1-4"``)."""
+    try:
+        fn = FIGURES[fig_id]
+    except KeyError:
+        raise ValueError(f"unknown figure id {fig_id!r}; known: {', '.join(FIGURES)}") from None
+    return fn(**kwargs)
+
+
+def _draw_beam(ax, spec, panel, thickness=0.18, amplitude=0.35, sections=25):
+    """A belt strip over two wavelengths: centreline w and sections rotated by beta."""
+    w, beta, _ = [c for c in spec.curves if c.panel == panel]
+    x = spec.x
+    wk = np.interp(np.linspace(0, 2, sections), x, w.y) * amplitude
+    bk = np.interp(np.linspace(0, 2, sections), x, beta.y) * amplitude * 2 * np.pi
+    xs = np.linspace(0, 2, sections)
+    ax.plot(x, w.y * amplitude, color="black", lw=1.0)
+    for xi, wi, bi in zip(xs, wk, bk):
+        h = thickness / 2
+        ax.plot([xi + h * np.sin(bi) * 0.5, xi - h * np.sin(bi) * 0.5], [wi - h, wi + h], color="0.3", lw=0.8)
+    for z in (-thickness / 2, thickness / 2):
+        ax.plot(x, w.y * amplitude + z, color="0.6", lw=0.6)
+    ax.set_ylim(-0.8, 0.8)
+    ax.set_yticks([])
+
+
+def render(spec, ax=None, *, reference=None, legend=True):
+    """Draw a spec with matplotlib; returns the Figure.
+
+    Parameters
+    ----------
+    spec : FigureSpec
+    ax : matplotlib Axes or sequence of Axes, optional
+        Where to draw; a new figure otherwise.
+    reference : FigureSpec, optional
+        The same figure at the paper's values, drawn thin and light grey
+        behind (the explorers use it).
+    """
+    from matplotlib.figure import Figure
+
+    if ax is None:
+        fig = Figure(figsize=(6.4, 2.2 * spec.panels + 1.8 if spec.panels > 1 else 4.2), dpi=100)
+        axes = fig.subplots(spec.panels, 1, squeeze=False)[:, 0]
+    else:
+        axes = np.atleast_1d(ax)
+        fig = axes[0].figure
+    for i, a in enumerate(axes):
+        if reference is not None:
+            for c in reference.curves:
+                if c.panel == i:
+                    a.plot(reference.x, c.y, color="0.82", lw=2.5, zorder=0)
+        if spec.kind == "beam":
+            _draw_beam(a, spec, i)
+        for c in spec.curves:
+            if c.panel == i and spec.kind == "lines":
+                a.plot(spec.x, c.y, label=c.label, **c.style)
+        a.set_xscale(spec.xscale)
+        a.set_yscale(spec.yscale)
+        if spec.ylim and spec.kind == "lines":
+            a.set_ylim(*spec.ylim)
+        if spec.panel_titles:
+            a.set_title(spec.panel_titles[i], fontsize=9, loc="left")
+        a.grid(True, which="major", color="0.9", lw=0.6)
+        if spec.kind == "lines":
+            a.set_ylabel(spec.ylabel)
+        if legend and spec.kind == "lines":
+            a.legend(fontsize=8, frameon=False)
+    axes[-1].set_xlabel(spec.xlabel)
+    fig.tight_layout()
+    return fig
+
+
+def write_csv(spec, path):
+    """Write the plotted curves: the x column, then one column per curve (label [unit])."""
+    with open(path, "w", newline="") as fh:
+        out = csv.writer(fh)
+        out.writerow([spec.x_name] + [c.column for c in spec.curves])
+        for i, xv in enumerate(spec.x):
+            out.writerow([f"{xv:.10g}"] + [f"{c.y[i]:.10g}" for c in spec.curves])
+
+
+def model_schematic():
+    """A drawing in the spirit of P1 Figures 1 and 7: the flattened belt on its sidewalls.
+
+    The belt is an infinite strip along x, of width b, carrying the tension
+    N_x, loaded by a line force F at x = 0 and held at both edges by the
+    sidewalls, drawn as distributed springs K_s per unit length.
+    """
+    from matplotlib.figure import Figure
+    from matplotlib.patches import FancyArrowPatch, Polygon
+
+    fig = Figure(figsize=(7.0, 3.2), dpi=100)
+    ax = fig.subplots()
+    xs = np.linspace(-3, 3, 400)
+    w = 0.35 * np.exp(-np.abs(xs) * 1.2) * np.cos(2.2 * xs)  # an illustrative decaying response
+    depth = 0.8  # oblique view of the width b
+    front = np.column_stack([xs, -w])
+    back = np.column_stack([xs + depth, -w + depth * 0.6])[::-1]
+    ax.add_patch(Polygon(np.vstack([front, back]), closed=True, facecolor="0.93", edgecolor="none"))
+    for off in (0.0, depth):
+        ax.plot(xs + off, -w + off * 0.6, color="black", lw=1.6)
+    for xi in np.linspace(-2.8, 2.8, 15):
+        for off in (0.0, depth):
+            wi = -np.interp(xi, xs, w) + off * 0.6
+            zz = np.linspace(wi, wi - 0.9, 30)
+            ax.plot(xi + off + 0.06 * np.sin(np.linspace(0, 8 * np.pi, 30)), zz, color="0.45", lw=0.7)
+    ax.fill_between([-3.3, 3.3 + depth], -1.45, -1.25, color="0.8", hatch="////", lw=0)
+    ax.add_patch(FancyArrowPatch((0.4, 1.3), (0.4, 0.45), arrowstyle="-|>", mutation_scale=14, color="black"))
+    ax.text(0.5, 1.05, r"line force $F\,e^{i\omega t}$ per width at $x = 0$", fontsize=9)
+    for sgn in (-1, 1):
+        ax.add_patch(FancyArrowPatch((sgn * 2.4 + 0.4, 0.62), (sgn * 3.4 + 0.4, 0.62), arrowstyle="-|>",
+                                     mutation_scale=12, color="black"))
+    ax.text(2.9, 0.75, r"$N_x$", fontsize=10)
+    ax.text(-3.3, 0.75, r"$N_x$", fontsize=10)
+    ax.text(-3.55, -0.75, "sidewall\n$K_s$ per length", fontsize=8, ha="right")
+    ax.annotate("", xy=(3.0 + depth, 0.6 * depth), xytext=(3.0, 0.0),
+                arrowprops={"arrowstyle": "<->", "color": "0.3"})
+    ax.text(3.55 + 0.1, 0.15, "$b$", fontsize=10)
+    ax.text(-2.9, -0.15, r"$w(x)$, belt: $B_x, S_x, \mu_x, \rho I$", fontsize=8)
+    ax.annotate("", xy=(3.6, -1.1), xytext=(2.6, -1.1), arrowprops={"arrowstyle": "->"})
+    ax.text(3.65, -1.15, "$x$", fontsize=10)
+    ax.set_xlim(-4.8, 4.6)
+    ax.set_ylim(-1.5, 1.5)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    fig.tight_layout()
+    return fig
+
+
+def element_forces():
+    """A drawing in the spirit of P1 Figure 2: forces and angles on a belt element.
+
+    Shear force Q and moment M per width on both faces, the tension N_x along
+    the deformed axis, and the total slope dw/dx = alpha + beta split into the
+    shear angle alpha and the bending rotation beta (P1 (5)).
+    """
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Arc, FancyArrowPatch, Polygon
+
+    fig = Figure(figsize=(6.4, 3.2), dpi=100)
+    ax = fig.subplots()
+    slope, beta, h, L = 0.35, 0.22, 0.5, 2.0
+    centre = lambda x: slope * x
+    # faces rotated by beta (normal to a line of slope beta), axis at slope dw/dx
+    corners = []
+    for x0 in (-L / 2, L / 2):
+        for z in (-h / 2, h / 2) if x0 < 0 else (h / 2, -h / 2):
+            corners.append([x0 - z * np.sin(beta), centre(x0) + z * np.cos(beta)])
+    ax.add_patch(Polygon(corners, closed=True, facecolor="0.92", edgecolor="black", lw=1.2))
+    ax.plot([-1.6, 1.6], [centre(-1.6), centre(1.6)], color="0.4", lw=0.8, ls="--")
+    ax.plot([-1.6, 1.6], [-1.6 * beta, 1.6 * beta], color="0.6", lw=0.8, ls=":")
+    arrow = lambda a, b: ax.add_patch(FancyArrowPatch(a, b, arrowstyle="-|>", mutation_scale=12, color="black"))
+    arrow((L / 2, centre(L / 2)), (L / 2 + 0.7, centre(L / 2) + 0.7 * slope))
+    arrow((-L / 2, centre(-L / 2)), (-L / 2 - 0.7, centre(-L / 2) - 0.7 * slope))
+    ax.text(L / 2 + 0.75, centre(L / 2) + 0.05, "$N_x$", fontsize=10)
+    ax.text(-L / 2 - 1.0, centre(-L / 2) - 0.45, "$N_x$", fontsize=10)
+    arrow((L / 2 + 0.05, centre(L / 2) - 0.55), (L / 2 + 0.05, centre(L / 2) + 0.05))
+    ax.text(L / 2 - 0.95, centre(L / 2) - 0.7, r"$Q + \frac{\partial Q}{\partial x}dx$", fontsize=9)
+    arrow((-L / 2 - 0.05, centre(-L / 2) + 0.55), (-L / 2 - 0.05, centre(-L / 2) - 0.05))
+    ax.text(-L / 2 - 0.45, centre(-L / 2) + 0.55, "$Q$", fontsize=10)
+    ax.add_patch(Arc((L / 2, centre(L / 2)), 0.9, 0.9, theta1=-60, theta2=60, color="black"))
+    ax.text(L / 2 + 0.5, centre(L / 2) - 0.55, r"$M + \frac{\partial M}{\partial x}dx$", fontsize=9)
+    ax.add_patch(Arc((-L / 2, centre(-L / 2)), 0.9, 0.9, theta1=120, theta2=240, color="black"))
+    ax.text(-L / 2 - 0.8, centre(-L / 2) - 0.1, "$M$", fontsize=10)
+    ax.text(-2.5, 1.1, r"dashed: axis, slope $\partial w/\partial x = \alpha_x + \beta_x$", fontsize=8, color="0.3")
+    ax.text(-2.5, 0.92, r"dotted: face normal, rotation $\beta_x$", fontsize=8, color="0.4")
+    ax.text(-0.55, -0.75, r"$\mu_x \ddot w$, $\rho I \ddot\beta_x$", fontsize=9)
+    ax.set_xlim(-2.6, 3.0)
+    ax.set_ylim(-1.0, 1.3)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    fig.tight_layout()
+    return fig
+
+
+def show(spec_or_figure, dpi=90, **kwargs):
+    """Display a spec (rendered) or a Figure in a notebook as a PNG; returns nothing."""
+    import io
+
+    from IPython.display import Image, display
+
+    fig = render(spec_or_figure, **kwargs) if isinstance(spec_or_figure, FigureSpec) else spec_or_figure
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    display(Image(buf.getvalue()))

@@ -1,0 +1,155 @@
+"""Frozen parameter sets, in SI units, and the preset of P1 Table 1.
+
+Every field carries its unit and the paper's symbol. Parameter studies use
+:func:`dataclasses.replace`, e.g. ``replace(TABLE_1, tension=0.0)``; nothing
+here is ever mutated.
+"""
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+__all__ = ["Belt", "TABLE_1", "belt_tension_from_pressure", "BAR"]
+
+#: One bar [Pa].
+BAR = 1.0e5
+
+
+def _check(name, value, *, low=0.0, low_open=True, allow_inf=False):
+    """Raise ``ValueError`` unless ``value`` is a real number in the range."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number, got {value!r}") from None
+    bound = f"> {low}" if low_open else f">= {low}"
+    upper = "inf]" if allow_inf else "inf)"
+    if np.isnan(v) or (np.isinf(v) and not allow_inf) or v < low or (low_open and v == low):
+        raise ValueError(
+            f"{name} must be {bound} and {'at most inf' if allow_inf else 'finite'} "
+            f"(valid range {'(' if low_open else '['}{low}, {upper}), got {value!r}"
+        )
+
+
+@dataclass(frozen=True, kw_only=True)
+class Belt:
+    """The tyre belt of Pinnington & Briscoe (2002), per unit width.
+
+    All stiffnesses, tensions and inertias are per unit width of belt, as in
+    P1 section 2 and Table 1. Loss factors enter as complex moduli
+    ``X (1 + i eta)`` (P1 Appendix A, :mod:`tyrewave.conventions`).
+
+    ``shear_stiffness=np.inf`` gives a belt without shear deformation (an
+    Euler-Bernoulli beam when ``rotary_inertia=0`` too); ``rotary_inertia=0``
+    turns rotary inertia off; ``tension=0`` is the unpressurised belt.
+    """
+
+    bending_stiffness: float  #: B_x, bending stiffness per width [N m]
+    shear_stiffness: float  #: S_x, shear stiffness per width [N/m]; inf allowed
+    tension: float  #: N_x, circumferential tension per width [N/m]
+    mass_per_area: float  #: mu_x, mass per unit area of belt [kg/m^2]
+    rotary_inertia: float  #: rho I, rotary inertia per width [kg] (kg m^2 per m^2)
+    width: float  #: b, belt width [m]
+    radius: float  #: R, belt radius, used in N_x = P R, P1 (21) [m]
+    bending_loss_factor: float = 0.0  #: eta_1 on B_x [-]
+    shear_loss_factor: float = 0.0  #: eta_2 on S_x [-]
+    tension_loss_factor: float = 0.0  #: eta_3 on N_x [-]
+    bending_stiffness_y: float = 1.0  #: B_y, cross-belt bending stiffness per width [N m]
+    shear_stiffness_y: float = np.inf  #: S_y, cross-belt shear stiffness per width [N/m]
+    tension_y: float = 0.0  #: N_y, cross-belt tension per width [N/m]
+    rotary_inertia_y: float = 0.0  #: rho I_y, cross-belt rotary inertia per width [kg]
+
+    def __post_init__(self):
+        positive = ("bending_stiffness", "mass_per_area", "width", "radius", "bending_stiffness_y")
+        for name in positive:
+            _check(name, getattr(self, name))
+        for name in ("shear_stiffness", "shear_stiffness_y"):
+            _check(name, getattr(self, name), allow_inf=True)
+        for f in fields(self):
+            if f.name not in positive and f.name not in ("shear_stiffness", "shear_stiffness_y"):
+                _check(f.name, getattr(self, f.name), low_open=False)
+
+
+def belt_tension_from_pressure(pressure, radius):
+    """Belt tension per width from the inflation pressure, P1 eq. (21).
+
+    Parameters
+    ----------
+    pressure : array_like
+        Inflation pressure P (gauge) [Pa], ``>= 0``.
+    radius : float
+        Belt radius R [m], ``> 0``.
+
+    Returns
+    -------
+    ndarray
+        N_x = P R [N/m]: the hoop tension of a thin cylinder, the sidewalls'
+        share neglected (P1 section 2.3).
+    """
+    p = np.asarray(pressure, dtype=float)
+    if np.any(~np.isfinite(p)) or np.any(p < 0):
+        raise ValueError(f"pressure must be finite and >= 0 [Pa], got {pressure!r}")
+    _check("radius", radius)
+    return p * radius
+
+
+#: P1 Table 1 in SI units, with the choices the table leaves open:
+#:
+#: * shear_stiffness: the 1 kHz value 3.0e5 N/m, "the 1 kHz value was used in
+#:   the modelling" (P1 section 2.2); Table 1 also gives 6.0e5 (100 Hz) and
+#:   1.0e6 (5 kHz).
+#: * tension: the Table 1 value 5.90e4 N/m. P1 (21) at 2 bar and R = 0.3 m gives
+#:   6.0e4 N/m (the text's 5.4e4 is an arithmetic slip, see the errata).
+#: * loss factors: 0.15 on bending, shear and tension alike, the "realistic
+#:   loss factors of 0.15 [that] were used in the modelling" (P1 section 6).
+#:   Table 1 lists 0.15 for bending (sidewall) and 0.25 for the belt rubber in
+#:   shear, and no tension loss factor; the book shows the sensitivity.
+#: * rotary_inertia: rho I = 1.6e3 kg/m^3 * 1e-6 m^3 = 1.6e-3 kg (Table 1 note).
+#: * radius: 0.3 m. The note calls it "belt diameter", but the text uses it
+#:   as the radius in N_x = P R, and 0.3 m radius with 2 bar gives the table's
+#:   tension; a 0.3 m diameter is not a car tyre.
+#: * cross-belt: B_y = 3.8 N m (Table 1); S_y = S_x and rho I_y = rho I_x
+#:   (the rubber and the section are the same in both directions; the paper
+#:   gives no values); N_y = N_s = 2.0e4 N/m, the sidewall tension of Table 1,
+#:   which pulls on the belt edges across the width.
+TABLE_1 = Belt(
+    bending_stiffness=106.9,
+    shear_stiffness=3.0e5,
+    tension=5.90e4,
+    mass_per_area=16.0,
+    rotary_inertia=1.6e3 * 1.0e-6,
+    width=0.16,
+    radius=0.3,
+    bending_loss_factor=0.15,
+    shear_loss_factor=0.15,
+    tension_loss_factor=0.15,
+    bending_stiffness_y=3.8,
+    shear_stiffness_y=3.0e5,
+    tension_y=2.0e4,
+    rotary_inertia_y=1.6e3 * 1.0e-6,
+)
+
+
+#: P1 Table 1 as printed (SI units), one row per line of the table and of its
+#: note: (characteristic, symbol, tyre part and direction, static or frequency,
+#: value, unit, the ``Belt`` field it feeds or ``None``). The book renders
+#: Table 1 from these rows beside the values the preset takes.
+TABLE_1_ROWS = (
+    ("Young's modulus", "E_x", "Belt, x", "Static", 3.2e8, "N/m^2", None),
+    ("Young's modulus", "E_y", "Belt, y", "Static", 7.50e8, "N/m^2", None),
+    ("Bending stiffness/m", "B_x", "Belt, x", "Static", 106.9, "N m", "bending_stiffness"),
+    ("Bending stiffness/m", "B_y", "Belt, y", "Static", 3.8, "N m", "bending_stiffness_y"),
+    ("Bending stiffness/m", "B_s", "Sidewall", "700 Hz", 17.0, "N m", None),
+    ("Tension/m", "N_x", "Belt, x", "Static", 5.90e4, "N/m", "tension"),
+    ("Tension/m", "N_s", "Sidewall", "Static", 2.00e4, "N/m", "tension_y"),
+    ("Shear stiffness/m", "S_x", "Belt, x", "100 Hz", 6.0e5, "N/m", None),
+    ("Shear stiffness/m", "S_x", "Belt, x", "1000 Hz", 3.0e5, "N/m", "shear_stiffness"),
+    ("Shear stiffness/m", "S_x", "Belt, x", "5000 Hz", 1.0e6, "N/m", None),
+    ("Bending loss factor", "eta_1", "Sidewall", "Dynamic", 0.15, "-", "bending_loss_factor"),
+    ("Shear loss factor", "eta_2", "Belt rubber", "Dynamic", 0.25, "-", None),
+    ("Second moment of area/width", "I", "Belt", "Note", 1.0e-6, "m^3", None),
+    ("Density of tyre rubber", "rho", "Belt", "Note", 1.6e3, "kg/m^3", None),
+    ("Mass per unit area", "mu_x", "Belt", "Note", 16.0, "kg/m^2", "mass_per_area"),
+    ("Sidewall length", "l_s", "Sidewall", "Note", 0.1, "m", None),
+    ("Belt width", "b", "Belt", "Note", 0.16, "m", "width"),
+    ("Belt 'diameter' (used as radius)", "R", "Belt", "Note", 0.3, "m", "radius"),
+)
