@@ -64,9 +64,12 @@ figures: $(STAMP)
 claims: $(STAMP)
 	$(BIN)/python -m tyrewave claims
 
-lab: $(STAMP)
+$(VENV)/.lab-installed: requirements-lab.txt $(STAMP)
 	$(BIN)/pip install --quiet --disable-pip-version-check -r requirements-lab.txt
-	$(BIN)/jupyter lab --ip=127.0.0.1 book/preface.ipynb
+	touch $@
+
+lab: $(VENV)/.lab-installed
+	$(BIN)/jupyter lab --ip=127.0.0.1 $$( [ "$$(id -u)" = 0 ] && echo --allow-root ) book/preface.ipynb
 
 clean:
 	rm -rf _build _vendor

@@ -13,6 +13,11 @@ def test_equation_8_follows_from_equations_1_to_7():
     assert sp.simplify(derived - printed) == 0
 
 
+def test_equation_16_is_equation_10_in_normalised_parameters():
+    from_10, printed_16 = derivations.equation_16()
+    assert sp.simplify(from_10 - printed_16) == 0
+
+
 def test_printed_equation_17_has_the_constant_term_sign_wrong():
     from_16, printed = derivations.equation_17()
     s = derivations.symbols()
@@ -63,6 +68,11 @@ def test_paper_form_misses_the_foundation_coupling_terms():
     paper = belt.dispersion_coefficients(omega, TABLE_1, sidewall_stiffness=ks, form="paper")
     assert_allclose(exact[0], paper[0])
     assert not np.isclose(exact[1], paper[1], rtol=1e-6)
+
+
+def test_equations_29_31_32_follow_from_the_boundary_conditions():
+    for name, (solved, printed) in derivations.shear_angles().items():
+        assert sp.simplify(solved - printed) == 0, name
 
 
 def test_equation_34_is_the_solution_of_the_line_force_problem():

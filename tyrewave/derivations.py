@@ -12,9 +12,11 @@ import sympy as sp
 __all__ = [
     "symbols",
     "equation_8",
+    "equation_16",
     "equation_17",
     "foundation_terms",
     "line_force_solution",
+    "shear_angles",
     "equation_34_printed",
 ]
 
@@ -81,6 +83,33 @@ def _characteristic():
     return {"Phi": N / S, "chi": N / B, "ks2": w**2 * mu / S, "kc2": w**2 * rhoI / B, "kb4": w**2 * mu / B}
 
 
+def equation_16():
+    """P1 (16) against P1 (10): the same equation in the normalised parameters.
+
+    Returns
+    -------
+    from_10, printed_16 : sympy.Expr
+        (10) as printed (the sidewall written as K = i omega Z_s / b) and (16)
+        with Phi, chi, k_s, k_c, k_b substituted, both with d/dx -> -i k.
+        Their difference simplifies to 0.
+    """
+    s = symbols()
+    B, S, N, mu, rhoI, w, k, K = (s[n] for n in ("B", "S", "N", "mu", "rhoI", "omega", "k", "K"))
+    c = _characteristic()
+    d2, d4 = -(k**2), k**4
+    from_10 = (
+        -d4 * (1 + N / S)
+        + d2 * (N / B - w**2 * rhoI / B * (1 + N / S) - mu * w**2 / S)
+        + (mu * w**2 / B - K / B - w**4 * rhoI * mu / (S * B))
+    )
+    printed_16 = (
+        -d4 * (1 + c["Phi"])
+        + d2 * (c["chi"] - (1 + c["Phi"]) * c["kc2"] - c["ks2"])
+        + (c["kb4"] - c["ks2"] * c["kc2"] - K / B)
+    )
+    return sp.expand(from_10), sp.expand(printed_16)
+
+
 def equation_17():
     """P1 (17): what substituting w = W e^{-ikx} into (16) gives, and what is printed.
 
@@ -144,6 +173,35 @@ def line_force_solution():
     ]
     sol = sp.solve(eqs, [W1, W2], dict=True)[0]
     return sp.I * w * (sol[W1] * sp.exp(-sp.I * k1 * x) + sol[W2] * sp.exp(-sp.I * k2 * x))
+
+
+def shear_angles():
+    """The shear angles of the two waves at x = 0, solved and as printed in P1 (29), (31), (32).
+
+    Returns
+    -------
+    dict of (solved, printed) pairs of sympy expressions
+        ``"alpha"``: alpha_1 + alpha_2 and (29) ``-F / (2 (S + N))``;
+        ``"alpha_1"``: alpha_1 and (32); ``"alpha_2"``: alpha_2 and (31) applied to (32).
+        Each alpha_p = -i k_p W_p - beta_p (P1 (5)) with the W_p of the line-force solution.
+    """
+    s = symbols()
+    B, S, N, rhoI, w, F, k1, k2 = (s[n] for n in ("B", "S", "N", "rhoI", "omega", "F", "k1", "k2"))
+    W1, W2 = sp.symbols("W_1 W_2")
+    beta = lambda kp, Wp: -sp.I * kp * S * Wp / (S + B * kp**2 - w**2 * rhoI)
+    sol = sp.solve(
+        [beta(k1, W1) + beta(k2, W2), (S + N) * (-sp.I * k1 * W1 - sp.I * k2 * W2) + F / 2], [W1, W2], dict=True
+    )[0]
+    alpha = lambda kp, Wp: -sp.I * kp * Wp - beta(kp, Wp)
+    a1, a2 = sp.simplify(alpha(k1, sol[W1])), sp.simplify(alpha(k2, sol[W2]))
+    kc2 = w**2 * rhoI / B
+    a1_printed = -F / (2 * (S + N)) * (k1**2 - kc2) / (k1**2 - k2**2)  # (32)
+    a2_printed = -a1_printed * (k2**2 - kc2) / (k1**2 - kc2)  # (31)
+    return {
+        "alpha": (sp.simplify(a1 + a2), -F / (2 * (S + N))),
+        "alpha_1": (a1, a1_printed),
+        "alpha_2": (a2, a2_printed),
+    }
 
 
 def equation_34_printed():

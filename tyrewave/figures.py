@@ -278,6 +278,16 @@ def write_csv(spec, path):
             out.writerow([f"{xv:.10g}"] + [f"{c.y[i]:.10g}" for c in spec.curves])
 
 
+def _finish_drawing(fig, ax, xlim, ylim):
+    """A schematic's axes: equal scales, no frame, the given limits."""
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_aspect("equal")
+    ax.axis("off")
+    fig.tight_layout()
+    return fig
+
+
 def model_schematic():
     """A drawing in the spirit of P1 Figures 1 and 7: the flattened belt on its sidewalls.
 
@@ -318,12 +328,7 @@ def model_schematic():
     ax.text(-2.9, -0.15, r"$w(x)$, belt: $B_x, S_x, \mu_x, \rho I$", fontsize=8)
     ax.annotate("", xy=(3.6, -1.1), xytext=(2.6, -1.1), arrowprops={"arrowstyle": "->"})
     ax.text(3.65, -1.15, "$x$", fontsize=10)
-    ax.set_xlim(-4.8, 4.6)
-    ax.set_ylim(-1.5, 1.5)
-    ax.set_aspect("equal")
-    ax.axis("off")
-    fig.tight_layout()
-    return fig
+    return _finish_drawing(fig, ax, (-4.8, 4.6), (-1.5, 1.5))
 
 
 def element_forces():
@@ -364,12 +369,7 @@ def element_forces():
     ax.text(-2.5, 1.1, r"dashed: axis, slope $\partial w/\partial x = \alpha_x + \beta_x$", fontsize=8, color="0.3")
     ax.text(-2.5, 0.92, r"dotted: face normal, rotation $\beta_x$", fontsize=8, color="0.4")
     ax.text(-0.55, -0.75, r"$\mu_x \ddot w$, $\rho I \ddot\beta_x$", fontsize=9)
-    ax.set_xlim(-2.6, 3.0)
-    ax.set_ylim(-1.0, 1.3)
-    ax.set_aspect("equal")
-    ax.axis("off")
-    fig.tight_layout()
-    return fig
+    return _finish_drawing(fig, ax, (-2.6, 3.0), (-1.0, 1.3))
 
 
 def show(spec_or_figure, dpi=90, **kwargs):
