@@ -8,12 +8,14 @@ parts:
       - file: book/equations_of_motion
       - file: book/dispersion
       - file: book/mobility
+      - file: book/crossbelt
   - caption: Exercises
     chapters:
       - file: exercises/regimes
       - file: exercises/equations_of_motion
       - file: exercises/dispersion
       - file: exercises/mobility
+      - file: exercises/crossbelt
   - caption: Appendices
     chapters:
       - file: book/nomenclature

@@ -313,11 +313,6 @@ def test_invalid_mode_order(m):
         belt.wavenumbers(100.0, TABLE_1, m=m)
 
 
-def test_cross_belt_modes_are_not_silently_m0():
-    with pytest.raises(NotImplementedError):
-        belt.wavenumbers(100.0, TABLE_1, m=2)
-
-
 def test_invalid_position():
     with pytest.raises(ValueError, match="x must be"):
         belt.transfer_mobility(100.0, TABLE_1, np.nan)

@@ -44,3 +44,25 @@ def test_shear_angle_follows_equation_24_not_30():
 def test_tension_from_pressure():
     assert_allclose(belt_tension_from_pressure(2 * BAR, 0.3), 6.0e4)
     assert abs(belt_tension_from_pressure(2 * BAR, TABLE_1.radius) - TABLE_1.tension) / TABLE_1.tension < 0.02
+
+
+def test_sidewalls_raise_the_cut_on_of_every_mode():
+    """P1 (44) with +K_m: the sidewalls stiffen each mode; the printed -K_m would lower the cut-on."""
+    from tyrewave import crossbelt
+
+    for m in (0, 2, 4):
+        free = crossbelt.cut_on_frequency(TABLE_1, m)
+        held = crossbelt.cut_on_frequency(TABLE_1, m, sidewall_stiffness=1e5)
+        assert held > free
+
+
+def test_the_papers_rotational_cut_on_needs_the_dropped_term():
+    """2.18 kHz from the parameters; sqrt(S / (2 rho I)) = 1.54 kHz only with P1 (44) and the y-term of mu'."""
+    from tyrewave import crossbelt
+
+    f = np.sqrt(TABLE_1.shear_stiffness / TABLE_1.rotary_inertia) / (2 * np.pi)
+    assert_allclose(crossbelt.rotational_cut_on_frequency(TABLE_1, 0), f)
+    assert_allclose(crossbelt.rotational_cut_on_frequency(TABLE_1, 0, form="paper", y_rotary_inertia=True),
+                    f / np.sqrt(2), rtol=1e-9)
+    m2 = crossbelt.rotational_cut_on_frequency(TABLE_1, 2, form="paper", y_rotary_inertia=True)
+    assert f / np.sqrt(2) < m2 < 1.2 * f / np.sqrt(2)  # "slightly higher" for m = 2

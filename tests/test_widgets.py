@@ -43,3 +43,15 @@ def test_the_controls_start_at_the_paper_belt():
     ex = widgets.dispersion_explorer()
     assert ex.belt() == TABLE_1
     assert ex.sidewall_stiffness() == 0.0
+
+
+def test_crossbelt_explorer_mode_and_tension():
+    from tyrewave import crossbelt
+
+    ex = widgets.crossbelt_explorer()
+    ex.controls["m"].value = 4
+    ex.controls["tension_y_kN"].value = 30.0
+    b = replace(TABLE_1, tension_y=3e4)
+    k4 = belt.wavenumbers(2 * np.pi * ex.f, b, m=4)
+    assert_allclose(ex.lines[2].get_ydata(), np.abs(k4[:, 0].real))
+    assert f"{crossbelt.cut_on_frequency(b, 4):.0f} Hz" in ex.status.value

@@ -24,10 +24,6 @@ def mode_order(m):
     """Cross-belt mode order: an integer >= 0."""
     if isinstance(m, bool) or not isinstance(m, numbers.Integral) or m < 0:
         raise ValueError(f"m must be an integer >= 0 (number of half-wavelengths across the belt), got {m!r}")
-    if m != 0:
-        raise NotImplementedError(
-            "cross-belt modes m > 0 (P1 section 4) are not implemented yet; only m = 0"
-        )
     return int(m)
 
 

@@ -1,7 +1,9 @@
-"""The belt wave model for m = 0: P1 (Pinnington & Briscoe 2002) sections 2-3.
+"""The belt wave model: P1 (Pinnington & Briscoe 2002) sections 2-3, and mode m of section 4.
 
 A tensioned Timoshenko beam, per unit width, optionally on the sidewalls as
-a foundation. Time convention ``exp(+i omega t)``, waves ``exp(-i k x)``
+a foundation. Cross-belt mode m > 0 is the same beam on the foundation that
+the mode's cross-belt stiffness and the sidewalls make
+(:func:`tyrewave.crossbelt.modal_stiffness`). Time convention ``exp(+i omega t)``, waves ``exp(-i k x)``
 (:mod:`tyrewave.conventions`): the roots kept have ``Im k <= 0`` and, where
 real, ``Re k > 0``; lossy moduli are ``X (1 + i eta)``.
 
@@ -57,9 +59,12 @@ def _moduli(belt):
     return B, s, N
 
 
-def _foundation(belt, sidewall_stiffness):
-    """Foundation stiffness per area of both sidewalls, 2 K_s / b [N/m^3], P1 (9), (46)."""
-    return 2.0 * _validate.sidewall_stiffness(sidewall_stiffness) / belt.width
+def _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia=False):
+    """Stiffness per area under the belt and its omega-slope: 2 K_s / b for m = 0 (P1 (9), (46)),
+    plus the cross-belt stiffness of mode m (P1 (39)-(44)) [N/m^3]."""
+    from .crossbelt import modal_stiffness
+
+    return modal_stiffness(w, belt, m, sidewall_stiffness=sidewall_stiffness, y_rotary_inertia=y_rotary_inertia)
 
 
 def characteristic_wavenumbers(omega, belt):
@@ -94,7 +99,7 @@ def characteristic_wavenumbers(omega, belt):
     return CharacteristicWavenumbers(k_t, k_b, k_s, k_c)
 
 
-def dispersion_coefficients(omega, belt, *, sidewall_stiffness=0.0, form="exact"):
+def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
     """Coefficients of the dispersion relation ``a k^4 + b k^2 + c = 0``.
 
     Parameters
@@ -103,9 +108,15 @@ def dispersion_coefficients(omega, belt, *, sidewall_stiffness=0.0, form="exact"
         Angular frequency [rad/s], ``>= 0``.
     belt : Belt
         Belt parameters.
+    m : int, optional
+        Cross-belt mode order (P1 section 4); its cross-belt stiffness joins the
+        foundation K (:func:`tyrewave.crossbelt.modal_stiffness`).
     sidewall_stiffness : array_like, optional
         K_s, dynamic stiffness per length of ONE sidewall [N/m^2], broadcastable
-        with ``omega``; both sidewalls load the belt with ``2 K_s / b`` per area.
+        with ``omega``; both sidewalls load the belt with ``2 K_s / b`` per area
+        (``4 K_s / b`` on a mode m > 0).
+    y_rotary_inertia : bool, optional
+        Keep the term of P1 (39) that the paper drops (see :mod:`tyrewave.crossbelt`).
     form : {"exact", "paper"}
         ``"exact"``: the relation that follows from P1 (3)-(7) with the
         foundation of (9). ``"paper"``: P1 (17) with its constant term's sign
@@ -114,7 +125,8 @@ def dispersion_coefficients(omega, belt, *, sidewall_stiffness=0.0, form="exact"
     Returns
     -------
     a, b, c : ndarray of complex
-        With ``Phi = N/S``, ``chi = N/B``, ``K = 2 K_s / b``::
+        With ``Phi = N/S``, ``chi = N/B`` and the foundation per area K
+        (``2 K_s / b`` for m = 0)::
 
             a = 1 + Phi
             b = chi - (1 + Phi) k_c^2 - k_s^2 + K / S
@@ -135,7 +147,7 @@ def dispersion_coefficients(omega, belt, *, sidewall_stiffness=0.0, form="exact"
     if form not in ("exact", "paper"):
         raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
     w = _validate.frequency(omega)
-    K = _foundation(belt, sidewall_stiffness)
+    K, _ = _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia)
     B, s, N = _moduli(belt)
     mu, rhoI = belt.mass_per_area, belt.rotary_inertia
     phi, chi = N * s, N / B
@@ -164,7 +176,7 @@ def _quadratic_roots(a, b, c):
     return np.where(swap, r2, r1), np.where(swap, r1, r2)
 
 
-def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact"):
+def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
     """Root 1 and root 2 of the belt's dispersion relation, P1 (17).
 
     Parameters
@@ -174,12 +186,15 @@ def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact"):
     belt : Belt
         Belt parameters (complex moduli from the loss factors).
     m : int, optional
-        Cross-belt mode order; only ``m = 0`` (uniform across the width).
+        Cross-belt mode order: 0 (uniform across the width, P1 section 2) or
+        m > 0 (P1 section 4, (44)).
     sidewall_stiffness : array_like, optional
         K_s, dynamic stiffness per length of ONE sidewall [N/m^2], a scalar or
         an array broadcastable with ``omega``.
     form : {"exact", "paper"}
         See :func:`dispersion_coefficients`.
+    y_rotary_inertia : bool, optional
+        See :mod:`tyrewave.crossbelt`.
 
     Returns
     -------
@@ -194,9 +209,9 @@ def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact"):
     :func:`dispersion_coefficients`); the book derives it in the chapter on
     the equations of motion.
     """
-    _validate.mode_order(m)
     w = _validate.frequency(omega)
-    a, b, c = dispersion_coefficients(w, belt, sidewall_stiffness=sidewall_stiffness, form=form)
+    a, b, c = dispersion_coefficients(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, form=form,
+                                      y_rotary_inertia=y_rotary_inertia)
     r1, r2 = _quadratic_roots(a, b, c)
     k = outgoing_root(np.sqrt(np.stack([r1, r2], axis=-1)))
     return k
@@ -247,11 +262,13 @@ def group_speed(omega, belt, *, m=0, sidewall_stiffness=0.0, sidewall_stiffness_
     """
     w = _validate.frequency(omega, allow_zero=False)
     k = wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness)
-    a, b, c = dispersion_coefficients(w, belt, sidewall_stiffness=sidewall_stiffness)
+    a, b, c = dispersion_coefficients(w, belt, m=m, sidewall_stiffness=sidewall_stiffness)
     B, s, N = _moduli(belt)
     mu, rhoI = belt.mass_per_area, belt.rotary_inertia
-    K = _foundation(belt, sidewall_stiffness)
-    dK = 2.0 * np.asarray(sidewall_stiffness_slope, dtype=complex) / belt.width
+    from .crossbelt import sidewall_modal_stiffness
+
+    K, dK = _foundation(w, belt, m, sidewall_stiffness)
+    dK = dK + sidewall_modal_stiffness(m, belt, sidewall_stiffness_slope)
     db = -2.0 * w * (1.0 + N * s) * rhoI / B - 2.0 * w * mu * s + dK * s
     dc = (
         -2.0 * w * mu / B
@@ -291,7 +308,7 @@ def rotation_ratio(omega, belt, k):
     return -1j * k / (1.0 + s * (B * k**2 - w**2 * belt.rotary_inertia))
 
 
-def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0):
+def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
     """Velocity at x per line force per width at x = 0, P1 (34).
 
     Parameters
@@ -303,8 +320,9 @@ def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0):
     x : array_like
         Distance from the line force [m], broadcastable with ``omega``; the
         response is symmetric, ``|x|`` is used.
-    m, sidewall_stiffness
-        As for :func:`wavenumbers`.
+    m, sidewall_stiffness, form, y_rotary_inertia
+        As for :func:`wavenumbers`; mode m > 0 is the belt on its modal
+        foundation (for a point force, see :func:`tyrewave.crossbelt.modal_mobility`).
 
     Returns
     -------
@@ -326,9 +344,9 @@ def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0):
     """
     w = _validate.frequency(omega)
     xx = np.abs(_validate.position(x))
-    k = wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness)
+    k = wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, form=form, y_rotary_inertia=y_rotary_inertia)
     B, s, N = _moduli(belt)
-    K = np.broadcast_to(_foundation(belt, sidewall_stiffness), w.shape)
+    K = np.broadcast_to(_foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia)[0], w.shape)
     kc2 = w**2 * belt.rotary_inertia / B
     k1, k2 = k[..., 0], k[..., 1]
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -340,19 +358,19 @@ def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0):
             static = 1.0 / (2.0 * np.sqrt(N * belt.mass_per_area))
         else:
             static = np.inf + 0j
-        static = np.where(K != 0, 0.0, static)
+        static = np.where(K != 0, 0.0, static)  # on a foundation (sidewalls or a mode m > 0)
         Y = np.where(w == 0, static, Y)
     return Y
 
 
-def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0):
+def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
     """Input mobility per width of a line force on the belt, P1 (34) at x = 0.
 
     Parameters
     ----------
     omega : array_like
         Angular frequency [rad/s], ``>= 0``.
-    belt, m, sidewall_stiffness
+    belt, m, sidewall_stiffness, form, y_rotary_inertia
         As for :func:`wavenumbers`.
 
     Returns
@@ -361,7 +379,8 @@ def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0):
         [m s^-1 / (N m^-1)], under ``exp(+i omega t)``; ``Re Y >= 0`` for a
         passive belt. See :func:`transfer_mobility`.
     """
-    return transfer_mobility(omega, belt, 0.0, m=m, sidewall_stiffness=sidewall_stiffness)
+    return transfer_mobility(omega, belt, 0.0, m=m, sidewall_stiffness=sidewall_stiffness, form=form,
+                             y_rotary_inertia=y_rotary_inertia)
 
 
 def string_mobility(omega, belt):

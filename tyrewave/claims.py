@@ -11,7 +11,10 @@ Tolerance policy, fixed before any model value was looked at:
 * ``ARITHMETIC`` (1 %): a number the text computes from others;
 * ``ORDER_OF`` (a factor 2): "of the order of";
 * ``PURELY_REAL`` (10 degrees): a mobility said to be real;
-* ``EQUAL_PARTS`` (10 degrees about -45): "equal real and imaginary parts".
+* ``EQUAL_PARTS`` (10 degrees about -45): "equal real and imaginary parts";
+* ``STIFFNESS_PHASE`` (10 degrees about +90): "a stiffness characteristic";
+* ``NO_PROPAGATION`` (1 %): "no propagation": the transfer mobility 1 m away is
+  below 1 % of the input mobility.
 
 A statement about a frequency band is evaluated at the band's geometric
 centre. Inequalities ("dominates below 100 Hz") are checked as inequalities.
@@ -23,6 +26,7 @@ from typing import Callable
 import numpy as np
 
 from . import belt as _belt
+from . import crossbelt as _crossbelt
 from .parameters import BAR, TABLE_1, belt_tension_from_pressure
 
 __all__ = ["Claim", "Verdict", "CLAIMS", "ledger", "markdown_table", "method_table", "SPEED_OF_SOUND_AIR"]
@@ -32,6 +36,8 @@ ARITHMETIC = 0.01
 ORDER_OF = 2.0
 PURELY_REAL = 10.0
 EQUAL_PARTS = 10.0
+STIFFNESS_PHASE = 10.0
+NO_PROPAGATION = 0.01
 
 #: Speed of sound in air at 20 degC [m/s], for P1 section 1 and 2.3.
 SPEED_OF_SOUND_AIR = 343.0
@@ -78,7 +84,7 @@ class Claim:
     statement: str  #: what the paper says, quoted or closely paraphrased
     paper_value: object  #: the paper's number (or (low, high) for a range)
     unit: str
-    kind: str  #: "about", "at_least", "at_most", "within", "order_of", "angle"
+    kind: str  #: "about", "at_least", "at_most", "greater", "within", "order_of", "angle"
     tolerance: float  #: relative, factor, or degrees, by kind
     model: Callable[[], float]  #: computes the model's value from the package
     how: str  #: how the model value is computed
@@ -115,6 +121,8 @@ def _judge(claim, value):
         return 1 / tol <= ratio <= tol, f"ratio {ratio:.2f} (tolerance factor {tol:g})"
     if kind == "at_least":
         return value >= p, f"{value:.4g} >= {p:.4g}"
+    if kind == "greater":
+        return value > p, f"{value:.4g} > {p:.4g}"
     if kind == "at_most":
         return value <= p, f"{value:.4g} <= {p:.4g}"
     if kind == "within":
@@ -162,7 +170,8 @@ CLAIMS = (
         lambda: _belt.rotational_cut_on(TABLE_1),
         "constant term of (17) zero: omega = sqrt(S / rho I), S = 3e5 N/m",
         "sqrt(S/rho I) with the 1 kHz shear stiffness gives 2.18 kHz; 1.5 kHz would need "
-        "S = 1.4e5 N/m, below all three Table 1 values. The conclusions say 'about 2 kHz'.",
+        "S = 1.4e5 N/m, below all three Table 1 values. The conclusions say 'about 2 kHz'. 1541 Hz follows "
+        "if the term of mu' (39) that the paper says it drops is kept (see the errata).",
     ),
     Claim(
         "P1-2.3-tension-from-pressure", "dispersion", "P1 section 2.3, eq. (21)",
@@ -299,6 +308,93 @@ CLAIMS = (
         "c_c = sqrt(B / rho I) against c_l = sqrt(E_x / rho) = 447 m/s",
         "Equal only for a symmetric homogeneous section, as P1 (15) says; the treaded belt's "
         "rho I (neutral axis in the wires) makes c_c = 258 m/s, 42 % below c_l.",
+    ),
+)
+
+
+def _modal(f, m, x=0.0, belt=TABLE_1):
+    return complex(_crossbelt.modal_mobility(_hz(f), belt, m, x))
+
+
+CLAIMS = CLAIMS + (
+    Claim(
+        "P1-4-m2-cut-on", "crossbelt", "P1 section 4, Figure 10",
+        "At 300 Hz one flexural wavelength fits across the belt and the m = 2 wavenumber drops to zero (cut-on).",
+        300.0, "Hz", "about", ABOUT,
+        lambda: _crossbelt.cut_on_frequency(TABLE_1, 2),
+        "lossless root 1 of m = 2 through k = 0, no sidewall, N_y = 2e4 N/m",
+        "The cross-belt tension N_y is not given; the preset takes Table 1's sidewall tension N_s = 2e4 N/m. "
+        "The cut-on is dominated by N_y k_y^2: 300 Hz needs N_y = 3.7e4 N/m. The chapter shows the "
+        "dependence.",
+    ),
+    Claim(
+        "P1-4-m2-joins-m0", "crossbelt", "P1 section 4, Figure 10",
+        "By 1 kHz the m = 2 wave has almost the same axial wavenumber as the m = 0 wave.",
+        1.0, "-", "about", ABOUT,
+        lambda: float(_belt.wavenumbers(_hz(1000.0), TABLE_1, m=2)[0].real
+                      / _belt.wavenumbers(_hz(1000.0), TABLE_1, m=0)[0].real),
+        "Re k1(m = 2) / Re k1(m = 0) at 1 kHz",
+    ),
+    Claim(
+        "P1-4-m2-rotational", "crossbelt", "P1 section 4, Figure 10",
+        "The m = 2 rotational wave cuts on at 1.5 kHz.",
+        1500.0, "Hz", "about", ABOUT,
+        lambda: _crossbelt.rotational_cut_on_frequency(TABLE_1, 2),
+        "lossless root 2 of m = 2 through k = 0",
+        "As for m = 0 (2.18 kHz, not 1.5 kHz). P1 (44) as printed gives 2.36 kHz; with the term of mu' "
+        "that the paper says it drops, 1.66 kHz (see the errata).",
+    ),
+    Claim(
+        "P1-4-m2-rotational-higher", "crossbelt", "P1 section 4, Figure 10",
+        "The m = 2 rotational wave cuts on at a slightly higher frequency than the m = 0 rotational wave.",
+        1.0, "-", "greater", 0.0,
+        lambda: _crossbelt.rotational_cut_on_frequency(TABLE_1, 2) / _crossbelt.rotational_cut_on_frequency(TABLE_1, 0),
+        "ratio of the rotational cut-ons of m = 2 and m = 0",
+        "With the cross-belt stiffness carried through the elimination of the rotation (the package's "
+        "form), it acts on the displacement only and the rotational cut-on sqrt(S/rho I) is the same for every "
+        "m. P1 (44), which adds it to the constant term, puts m = 2 at 2.36 kHz, 8 % above m = 0: the paper's "
+        "'slightly higher' is a property of that form.",
+    ),
+    Claim(
+        "P1-4-stiffness-below-cut-on", "crossbelt", "P1 section 4, Figure 11",
+        "Below its 300 Hz cut-on the m = 2 input mobility has a stiffness characteristic.",
+        90.0, "deg", "angle", STIFFNESS_PHASE,
+        lambda: float(np.degrees(np.angle(_modal(_centre(10, 300), 2)))),
+        "arg of b w_dot_2(0)/F_0 at 55 Hz",
+    ),
+    Claim(
+        "P1-4-no-propagation-below-cut-on", "crossbelt", "P1 section 4, Figure 8",
+        "Below the m = 2 cut-on the transfer mobility shows that there is no propagation.",
+        NO_PROPAGATION, "-", "at_most", 0.0,
+        lambda: abs(_modal(_centre(10, 300), 2, 1.0) / _modal(_centre(10, 300), 2)),
+        "|Y_2(1 m)| / |Y_2(0)| at 55 Hz",
+    ),
+    Claim(
+        "P1-4-twice-m0-input", "crossbelt", "P1 section 4, Figure 11, eq. (49)",
+        "Above the cut-on the m > 0 input mobilities settle to twice the m = 0 value.",
+        2.0, "-", "about", ABOUT,
+        lambda: abs(_modal(_centre(300, 10000), 2) / _modal(_centre(300, 10000), 0)),
+        "|b w_dot_2(0)/F_0| / |b w_dot_0(0)/F_0| at 1.7 kHz",
+    ),
+    Claim(
+        "P1-4-twice-m0-transfer", "crossbelt", "P1 section 4, Figure 8, eq. (49)",
+        "Above the cut-on the m > 0 transfer mobilities settle to twice the m = 0 value.",
+        2.0, "-", "about", ABOUT,
+        lambda: abs(_modal(_centre(300, 10000), 2, 1.0) / _modal(_centre(300, 10000), 0, 1.0)),
+        "|b w_dot_2(1 m)/F_0| / |b w_dot_0(1 m)/F_0| at 1.7 kHz",
+        "At the input the factor 2 of (49) holds (1.87). A metre away it does not: the m = 2 wave has a "
+        "larger wavenumber and, with the same loss factors, decays faster (exp of (Im k_2 - Im k_0) x 1 m = 0.63 "
+        "at 1.7 kHz), and the root-2 waves interfere differently; the ratio wanders between 0.7 and 1.5 "
+        "from 500 Hz to 5 kHz.",
+    ),
+    Claim(
+        "P1-4-hump-3k", "crossbelt", "P1 section 4, Figure 11",
+        "At 3 kHz a hump in the m = 2 input mobility indicates the cut-on of the rotational wave.",
+        3000.0, "Hz", "about", ABOUT,
+        lambda: _crossbelt.rotational_cut_on_frequency(TABLE_1, 2),
+        "rotational cut-on of m = 2",
+        "The model puts it at 2.18 kHz (2.36 kHz with P1 (44) as printed); the paper's own Figure 10 "
+        "puts it at 1.5 kHz.",
     ),
 )
 

@@ -89,12 +89,34 @@ ERRATA = (
         "tests/test_errata.py::test_tension_from_pressure",
     ),
     Erratum(
+        "P1-eq44-sidewall-sign", "P1 section 4, eqs. (44)-(45)",
+        r"\left\{B'_x k_{mx}^4 + B'_y\left(\tfrac{m\pi}{l_y}\right)^4 + T'_x k_{mx}^2 + T'_y\left(\tfrac{m\pi}{l_y}\right)^2 - \mu'\omega^2 - K_m\right\} w_m = 0",
+        r"\left\{B'_x k_{mx}^4 + B'_y\left(\tfrac{m\pi}{b}\right)^4 + T'_x k_{mx}^2 + T'_y\left(\tfrac{m\pi}{b}\right)^2 - \mu'\omega^2 + K_m\right\} w_m = 0",
+        "The sidewalls push back on the belt: their pressure is -K_s w at the edges, so moved to the left "
+        "of (41) it enters with a plus sign. With the printed -K_m, (44) for m = 0 would contradict the paper's "
+        "own (10), where the sidewall adds stiffness (a belt/sidewall resonance, P2), and the sidewalls would "
+        "lower the cut-on of every mode. (44) also writes the width as l_y; it is the belt width b of (42).",
+        "tests/test_errata.py::test_sidewalls_raise_the_cut_on_of_every_mode",
+    ),
+    Erratum(
+        "P1-eq48-prefactor", "P1 section 4, eq. (48)",
+        r"\frac{F_0}{b}\,\delta(x, y) = \sum_{m=0,2,4,\dots} P_m \cos\left(\frac{m\pi y}{b}\right)",
+        r"F_0\,\delta(x)\,\delta(y) = \sum_{m=0,2,4,\dots} P_m(x) \cos\left(\frac{m\pi y}{b}\right)",
+        "A point force F_0 is the pressure F_0 delta(x) delta(y); the extra 1/b gives the wrong units "
+        "(N/m^3). Projecting the corrected form gives (49), P_0 = F_0/b and P_m = 2F_0/b, as printed.",
+        "tests/test_crossbelt.py::test_modal_forces_by_projecting_a_smoothed_point_load",
+    ),
+    Erratum(
         "P1-fig4-cut-on", "P1 section 2.2, Figure 4",
         r"f_{\text{rotational cut-on}} = 1.5\ \mathrm{kHz}",
         r"f = \frac{1}{2\pi}\sqrt{\frac{S_x}{\rho I}} = 2.18\ \mathrm{kHz}\ (S_x = 3\times10^5\ \mathrm{N/m})",
         "The rotational wave cuts on where the constant term of (17) vanishes. With the paper's "
         "parameters this is 2.18 kHz; 1.5 kHz needs S_x = 1.4e5 N/m, below all three Table 1 values. "
-        "The conclusions' 'about 2 kHz' agrees with the model. See the claims ledger.",
-        "tests/test_belt.py::test_cut_on_is_where_root_two_vanishes",
+        "The conclusions' 'about 2 kHz' agrees with the model. The paper's 1.5 kHz is what its "
+        "two-dimensional equation (44) gives if the term -rho I_y k_sy^2 of mu' (39) is kept, which the "
+        "text says is omitted: with S_y = S_x and rho I_y = rho I_x it doubles k_s^2 k_c^2, and the cut-on "
+        "falls to sqrt(S_x / (2 rho I)) = 1541 Hz for m = 0 and 1660 Hz for m = 2 (the 'slightly higher' "
+        "m = 2 of Figure 10). The figures seem to have been computed with that term.",
+        "tests/test_errata.py::test_the_papers_rotational_cut_on_needs_the_dropped_term",
     ),
 )

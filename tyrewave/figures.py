@@ -13,11 +13,12 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from . import belt as _belt
+from . import crossbelt as _crossbelt
 from .parameters import TABLE_1
 
 __all__ = [
     "Curve", "FigureSpec", "FIGURES", "figure", "render", "write_csv",
-    "p1_fig3", "p1_fig4", "p1_fig6", "p1_fig8", "frequency_axis",
+    "p1_fig3", "p1_fig4", "p1_fig6", "p1_fig8", "p1_fig9", "p1_fig10", "p1_fig11", "frequency_axis",
 ]
 
 #: Line styles of the papers' captions: solid, long dash, short dash, dash-dot, dotted.
@@ -126,11 +127,13 @@ def p1_fig6(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0):
     )
 
 
-def p1_fig8(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, distance=1.0, asymptotes=False):
-    """P1 Figure 8, its m = 0 curves: input mobility modulus and real part, transfer at 1 m.
+def p1_fig8(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, distance=1.0, asymptotes=False, modes=(2, 4)):
+    """P1 Figure 8: input mobility modulus and real part (m = 0), transfer at 1 m for m = 0, 2, 4.
 
-    Mobility per width [m s^-1 / (N m^-1)], P1 (34). With ``asymptotes`` the
-    string, bending and shear mobilities (35)-(37) are drawn too (grey).
+    Mobility per width [m s^-1 / (N m^-1)], P1 (34); the modal transfer
+    mobilities of ``modes`` are ``b w_dot_m(x) / F_0`` of a point force on the
+    midline, P1 (47)-(49). With ``asymptotes`` the string, bending and shear
+    mobilities (35)-(37) are drawn too (grey).
     """
     f = frequency_axis() if f is None else np.asarray(f, dtype=float)
     w = 2 * np.pi * f
@@ -142,6 +145,10 @@ def p1_fig8(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, distance=1.0, asymp
         Curve("input mobility real part, m = 0", unit, y0.real, _style(SHORT_DASH)),
         Curve(f"transfer mobility modulus at {distance:g} m, m = 0", unit, np.abs(yx), _style(SOLID)),
     ]
+    for m, ls in zip(modes, (DASH_DOT, DASHED, DOTTED)):
+        ym = _crossbelt.modal_mobility(w, belt, m, distance, sidewall_stiffness=sidewall_stiffness)
+        curves.append(Curve(f"transfer mobility modulus at {distance:g} m, m = {m}", unit, np.abs(ym),
+                            _style(ls, color="0.45")))
     if asymptotes:
         grey = lambda ls: _style(ls, color="0.55", lw=1.0)
         if belt.tension > 0:
@@ -150,10 +157,55 @@ def p1_fig8(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, distance=1.0, asymp
         if np.isfinite(belt.shear_stiffness):
             curves.append(Curve("shear asymptote (37)", unit, np.abs(_belt.shear_mobility(w, belt)), grey(SHORT_DASH)))
     return FigureSpec(
-        "P1-8", "Input and transfer mobility per width of the belt (m = 0)", "frequency_Hz", f,
+        "P1-8", "Input and transfer mobility per width of the belt", "frequency_Hz", f,
         tuple(curves), "Frequency [Hz]", "Mobility per width [m s$^{-1}$ / (N m$^{-1}$)]",
         ylim=(1e-10, 1e-2),
     )
+
+
+MODE_STYLES = {0: (SOLID, "black"), 2: (DASHED, "black"), 4: (DASH_DOT, "0.35"), 6: (DOTTED, "0.35")}
+
+
+def p1_fig9(belt=TABLE_1, modes=(0, 1, 2, 3, 4), n=201):
+    """P1 Figure 9: cross-belt mode shapes against y / b, from :func:`tyrewave.crossbelt.mode_shape`."""
+    y = np.linspace(-belt.width / 2, belt.width / 2, n)
+    styles = (SOLID, DASHED, DASH_DOT, DOTTED, SHORT_DASH)
+    curves = tuple(
+        Curve(f"m = {m}", "-", _crossbelt.mode_shape(y, m, belt), _style(ls, "black" if m % 2 == 0 else "0.45"))
+        for m, ls in zip(modes, styles)
+    )
+    return FigureSpec("P1-9", "Belt modal deformation patterns across the width", "y_per_width", y / belt.width,
+                      curves, "y / b [-]", "w_m(y) / w_m(b/2) [-]", xscale="linear", yscale="linear",
+                      ylim=(-1.1, 1.1))
+
+
+def p1_fig10(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, modes=(0, 2, 4, 6)):
+    """P1 Figure 10: real part of root 1 (solid) and root 2 (dashed) for m = 0, 2, 4, 6, no sidewall."""
+    f = frequency_axis() if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    curves = []
+    greys = {0: "black", 2: "0.25", 4: "0.45", 6: "0.62"}
+    for m in modes:
+        k = _belt.wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness)
+        colour = greys.get(m, "0.5")
+        curves.append(Curve(f"m = {m}, root 1", "rad/m", np.abs(k[:, 0].real), _style(SOLID, colour)))
+        curves.append(Curve(f"m = {m}, root 2", "rad/m", np.abs(k[:, 1].real), _style(DASHED, colour)))
+    return FigureSpec("P1-10", "Real wavenumber roots for a tensioned belt with no sidewall", "frequency_Hz", f,
+                      tuple(curves), "Frequency [Hz]", "Re k [rad/m]", ylim=(0.1, 1000.0))
+
+
+def p1_fig11(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, modes=(0, 2, 4, 6)):
+    """P1 Figure 11: modal input mobility modulus per width ``b w_dot_m(0) / F_0``, m = 0, 2, 4, 6."""
+    f = frequency_axis() if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    curves = tuple(
+        Curve(f"m = {m}", "m/s/(N/m)", np.abs(_crossbelt.modal_mobility(w, belt, m, sidewall_stiffness=sidewall_stiffness)),
+              _style(*MODE_STYLES.get(m, (SHORT_DASH, "0.5"))))
+        for m in modes
+    )
+    return FigureSpec("P1-11", "Input mobility modulus per width for a tensioned belt without a sidewall",
+                      "frequency_Hz", f, curves, "Frequency [Hz]",
+                      "Mobility per width [m s$^{-1}$ / (N m$^{-1}$)]", ylim=(1e-7, 1e-2))
 
 
 #: The three waves of P1 Figure 3: (panel title, tension, frequency [Hz], root index).
@@ -194,7 +246,8 @@ def p1_fig3(belt=TABLE_1, n=241):
 
 
 #: Figure id -> function, for the command line and the book.
-FIGURES = {"P1-3": p1_fig3, "P1-4": p1_fig4, "P1-6": p1_fig6, "P1-8": p1_fig8}
+FIGURES = {"P1-3": p1_fig3, "P1-4": p1_fig4, "P1-6": p1_fig6, "P1-8": p1_fig8, "P1-9": p1_fig9,
+           "P1-10": p1_fig10, "P1-11": p1_fig11}
 
 
 def figure(fig_id, **kwargs):

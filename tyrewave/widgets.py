@@ -7,9 +7,8 @@ is shown as a PNG in an Image widget (no Output widget, no kernel-side
 display: the same bytes in JupyterLab, Voila and a saved notebook).
 """
 
-from dataclasses import replace
-
 import io
+from dataclasses import replace
 
 import ipywidgets as W
 import numpy as np
@@ -17,10 +16,20 @@ from IPython.display import display
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from PIL import Image
 
+from . import crossbelt as _crossbelt
 from . import figures as _figures
 from .parameters import BAR, TABLE_1
 
-__all__ = ["BeltExplorer", "dispersion_explorer", "mobility_explorer", "belt_from_controls"]
+__all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "dispersion_explorer", "mobility_explorer",
+           "crossbelt_explorer", "belt_from_controls"]
+
+_STYLE = {"description_width": "14em"}
+_LAYOUT = W.Layout(width="34em")
+
+
+def _slider(kind, description, **kw):
+    return kind(description=description, style=_STYLE, layout=_LAYOUT, **kw)
+
 
 def belt_from_controls(tension_kN, shear_stiffness, bending_loss, shear_loss, tension_loss,
                        rotary_inertia_on, base=TABLE_1):
@@ -36,14 +45,13 @@ def belt_from_controls(tension_kN, shear_stiffness, bending_loss, shear_loss, te
     )
 
 
-class BeltExplorer:
-    """Controls for the belt parameters, driving one reproduced figure.
+class Explorer:
+    """Controls driving one reproduced figure; subclasses say which controls and how they map.
 
     Parameters
     ----------
     figure_fn : callable
-        A figure function of :mod:`tyrewave.figures` taking ``belt`` and
-        ``sidewall_stiffness``.
+        A figure function of :mod:`tyrewave.figures`, ``figure_fn(belt, f, **kwargs)``.
     f : array_like, optional
         Frequency axis [Hz]; coarser than the book's for speed.
     """
@@ -51,36 +59,15 @@ class BeltExplorer:
     def __init__(self, figure_fn, f=None):
         self.figure_fn = figure_fn
         self.f = _figures.frequency_axis(n=200) if f is None else np.asarray(f, dtype=float)
-        style = {"description_width": "14em"}
-        layout = W.Layout(width="34em")
-        self.controls = {
-            # the tension, on a grid that holds Table 1's value exactly; the status line gives the
-            # inflation pressure P = N_x / R of P1 (21)
-            "tension_kN": W.FloatSlider(
-                value=TABLE_1.tension / 1e3, min=0.0, max=105.0, step=0.5, readout_format=".1f",
-                description="Tension N_x [kN/m]", style=style, layout=layout),
-            "shear_stiffness": W.SelectionSlider(
-                options=[(f"{v:.1e}", v) for v in (1e5, 2e5, 3e5, 4e5, 6e5, 8e5, 1e6, 2e6)],
-                value=TABLE_1.shear_stiffness,
-                description="Shear stiffness S_x [N/m]", style=style, layout=layout),
-            "bending_loss": W.FloatSlider(value=TABLE_1.bending_loss_factor, min=0.0, max=0.5, step=0.01,
-                                          description="Bending loss factor", style=style, layout=layout),
-            "shear_loss": W.FloatSlider(value=TABLE_1.shear_loss_factor, min=0.0, max=0.5, step=0.01,
-                                        description="Shear loss factor", style=style, layout=layout),
-            "tension_loss": W.FloatSlider(value=TABLE_1.tension_loss_factor, min=0.0, max=0.5, step=0.01,
-                                          description="Tension loss factor", style=style, layout=layout),
-            "rotary_inertia_on": W.Checkbox(value=True, description="Rotary inertia", style=style),
-            "sidewall_stiffness": W.FloatLogSlider(
-                value=1e3, base=10, min=3, max=7, step=0.1,
-                description="Sidewall K_s [N/m^2]", style=style, layout=layout),
-            "sidewall_on": W.Checkbox(value=False, description="Sidewall foundation", style=style),
-        }
-        self.reset_button = W.Button(description="Reset to the paper's values")
+        self.controls = self.make_controls()
+        self.reset_button = W.Button(description="Reset to the paper's values",
+                                     layout=W.Layout(width="16em"))
         self.reset_button.on_click(lambda _: self.reset())
         self.paper_values = {name: c.value for name, c in self.controls.items()}
         self.status = W.HTML()
         self.image = W.Image(format="png", layout=W.Layout(width="640px"))
-        self.reference = figure_fn(TABLE_1, self.f)
+        belt, kwargs = self.figure_args()
+        self.reference = figure_fn(belt, self.f, **kwargs)
         self.spec = self.reference
         self.fig = _figures.render(self.spec, reference=self.reference)
         self.canvas = FigureCanvasAgg(self.fig)
@@ -93,28 +80,32 @@ class BeltExplorer:
             c.observe(self._on_change, names="value")
         self.update()
 
+    def make_controls(self):
+        """The controls, by name; their initial values are the paper's."""
+        raise NotImplementedError
+
+    def figure_args(self):
+        """``(belt, kwargs)`` for the figure function from the controls' values."""
+        raise NotImplementedError
+
+    def status_text(self, belt, kwargs):
+        """One line of HTML that states the parameters drawn."""
+        raise NotImplementedError
+
+    def values(self):
+        return {n: c.value for n, c in self.controls.items()}
+
     def belt(self):
         """The Belt the controls describe."""
-        v = {n: c.value for n, c in self.controls.items()}
-        return belt_from_controls(v["tension_kN"], v["shear_stiffness"], v["bending_loss"],
-                                  v["shear_loss"], v["tension_loss"], v["rotary_inertia_on"])
-
-    def sidewall_stiffness(self):
-        """K_s [N/m^2] of the controls, 0 when the sidewall is off."""
-        return self.controls["sidewall_stiffness"].value if self.controls["sidewall_on"].value else 0.0
+        return self.figure_args()[0]
 
     def recompute(self):
         """Recompute the spec and set the lines' data (no drawing)."""
-        self.spec = self.figure_fn(self.belt(), self.f, sidewall_stiffness=self.sidewall_stiffness())
+        belt, kwargs = self.figure_args()
+        self.spec = self.figure_fn(belt, self.f, **kwargs)
         for line, curve in zip(self.lines, self.spec.curves):
             line.set_ydata(curve.y)
-        b = self.belt()
-        self.status.value = (
-            f"N<sub>x</sub> = {b.tension:.3g} N/m (inflation pressure P = N<sub>x</sub>/R = "
-            f"{b.tension / b.radius / BAR:.2f} bar), S<sub>x</sub> = {b.shear_stiffness:.3g} N/m, "
-            f"&rho;I = {b.rotary_inertia:.3g} kg, K<sub>s</sub> = {self.sidewall_stiffness():.3g} N/m<sup>2</sup>"
-            " (grey: the paper's values)"
-        )
+        self.status.value = self.status_text(belt, kwargs) + " (grey: the paper's values)"
 
     def update(self):
         """Recompute, redraw and show the figure."""
@@ -145,11 +136,84 @@ class BeltExplorer:
         display(self.widget)
 
 
+class BeltExplorer(Explorer):
+    """The belt's tension, shear stiffness, loss factors, rotary inertia and a sidewall foundation."""
+
+    def make_controls(self):
+        return {
+            # the tension, on a grid that holds Table 1's value exactly; the status line gives the
+            # inflation pressure P = N_x / R of P1 (21)
+            "tension_kN": _slider(W.FloatSlider, "Tension N_x [kN/m]", value=TABLE_1.tension / 1e3,
+                                  min=0.0, max=105.0, step=0.5, readout_format=".1f"),
+            "shear_stiffness": _slider(W.SelectionSlider, "Shear stiffness S_x [N/m]",
+                                       options=[(f"{v:.1e}", v) for v in (1e5, 2e5, 3e5, 4e5, 6e5, 8e5, 1e6, 2e6)],
+                                       value=TABLE_1.shear_stiffness),
+            "bending_loss": _slider(W.FloatSlider, "Bending loss factor", value=TABLE_1.bending_loss_factor,
+                                    min=0.0, max=0.5, step=0.01),
+            "shear_loss": _slider(W.FloatSlider, "Shear loss factor", value=TABLE_1.shear_loss_factor,
+                                  min=0.0, max=0.5, step=0.01),
+            "tension_loss": _slider(W.FloatSlider, "Tension loss factor", value=TABLE_1.tension_loss_factor,
+                                    min=0.0, max=0.5, step=0.01),
+            "rotary_inertia_on": W.Checkbox(value=True, description="Rotary inertia", style=_STYLE),
+            "sidewall_stiffness": _slider(W.FloatLogSlider, "Sidewall K_s [N/m^2]", value=1e3, base=10,
+                                          min=3, max=7, step=0.1),
+            "sidewall_on": W.Checkbox(value=False, description="Sidewall foundation", style=_STYLE),
+        }
+
+    def figure_args(self):
+        v = self.values()
+        belt = belt_from_controls(v["tension_kN"], v["shear_stiffness"], v["bending_loss"], v["shear_loss"],
+                                  v["tension_loss"], v["rotary_inertia_on"])
+        return belt, {"sidewall_stiffness": self.sidewall_stiffness()}
+
+    def sidewall_stiffness(self):
+        """K_s [N/m^2] of the controls, 0 when the sidewall is off."""
+        return self.controls["sidewall_stiffness"].value if self.controls["sidewall_on"].value else 0.0
+
+    def status_text(self, b, kwargs):
+        return (
+            f"N<sub>x</sub> = {b.tension:.3g} N/m (inflation pressure P = N<sub>x</sub>/R = "
+            f"{b.tension / b.radius / BAR:.2f} bar), S<sub>x</sub> = {b.shear_stiffness:.3g} N/m, "
+            f"&rho;I = {b.rotary_inertia:.3g} kg, K<sub>s</sub> = {kwargs['sidewall_stiffness']:.3g} N/m<sup>2</sup>"
+        )
+
+
+class CrossBeltExplorer(Explorer):
+    """Mode order, belt width and the cross-belt tension and bending stiffness (P1 section 4)."""
+
+    def make_controls(self):
+        return {
+            "m": _slider(W.IntSlider, "Cross-belt mode order m", value=2, min=1, max=8),
+            "width_mm": _slider(W.FloatSlider, "Belt width b [mm]", value=TABLE_1.width * 1e3, min=80.0,
+                                max=300.0, step=5.0, readout_format=".0f"),
+            "tension_y_kN": _slider(W.FloatSlider, "Cross-belt tension N_y [kN/m]", value=TABLE_1.tension_y / 1e3,
+                                    min=0.0, max=80.0, step=0.5, readout_format=".1f"),
+            "bending_y": _slider(W.FloatSlider, "Cross-belt bending B_y [N m]", value=TABLE_1.bending_stiffness_y,
+                                 min=0.2, max=40.0, step=0.2, readout_format=".1f"),
+        }
+
+    def figure_args(self):
+        v = self.values()
+        belt = replace(TABLE_1, width=v["width_mm"] / 1e3, tension_y=v["tension_y_kN"] * 1e3,
+                       bending_stiffness_y=v["bending_y"])
+        return belt, {"modes": (0, v["m"])}
+
+    def status_text(self, b, kwargs):
+        m = kwargs["modes"][1]
+        return (f"mode m = {m}: cut-on {_crossbelt.cut_on_frequency(b, m):.0f} Hz; b = {b.width * 1e3:.0f} mm, "
+                f"N<sub>y</sub> = {b.tension_y:.3g} N/m, B<sub>y</sub> = {b.bending_stiffness_y:.3g} N m")
+
+
 def dispersion_explorer():
     """Explorer of the wavenumbers of P1 Figure 4."""
     return BeltExplorer(_figures.p1_fig4)
 
 
 def mobility_explorer():
-    """Explorer of the input and transfer mobility of P1 Figure 8 (m = 0), with asymptotes off."""
-    return BeltExplorer(_figures.p1_fig8)
+    """Explorer of the input and transfer mobility of P1 Figure 8, the m = 0 curves."""
+    return BeltExplorer(lambda belt, f, **kw: _figures.p1_fig8(belt, f, modes=(), **kw))
+
+
+def crossbelt_explorer():
+    """Explorer of the roots of one cross-belt mode against m = 0 (P1 Figure 10)."""
+    return CrossBeltExplorer(_figures.p1_fig10)

@@ -1,0 +1,187 @@
+"""Cross-belt modes, P1 section 4: the waveguide, cut-on, modal forces and the point mobility."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from tyrewave import TABLE_1, belt, crossbelt
+
+OMEGA = 2 * np.pi * np.geomspace(10, 1e4, 300)
+LOSSLESS = replace(TABLE_1, bending_loss_factor=0.0, shear_loss_factor=0.0, tension_loss_factor=0.0)
+MODES = range(0, 7)
+
+
+@pytest.mark.parametrize("form", ["exact", "paper"])
+@pytest.mark.parametrize("ks", [0.0, 1e5])
+def test_mode_zero_is_the_one_dimensional_belt(form, ks):
+    """With a sidewall the modal foundation of m = 0 is 2 K_s / b, the one-dimensional P1 (9)."""
+    k2d = belt.wavenumbers(OMEGA, TABLE_1, m=0, sidewall_stiffness=ks, form=form)
+    a, b, c = belt.dispersion_coefficients(OMEGA, TABLE_1, sidewall_stiffness=ks, form=form)
+    q = np.sqrt(b**2 - 4 * a * c)
+    roots = np.stack([(-b + q) / (2 * a), (-b - q) / (2 * a)], axis=-1)
+    assert_allclose(np.sort_complex(k2d**2), np.sort_complex(roots), rtol=1e-9, atol=1e-9)
+    assert_allclose(crossbelt.modal_mobility(OMEGA, TABLE_1, 0, sidewall_stiffness=ks, form=form),
+                    belt.input_mobility(OMEGA, TABLE_1, sidewall_stiffness=ks, form=form))
+
+
+def test_mode_zero_foundation_has_no_cross_belt_terms():
+    K, dK = crossbelt.modal_stiffness(OMEGA, TABLE_1, 0, sidewall_stiffness=3e4)
+    assert_allclose(K, 2 * 3e4 / TABLE_1.width)
+    assert np.all(dK == 0)
+
+
+@pytest.mark.parametrize("m", MODES)
+@pytest.mark.parametrize("form", ["exact", "paper"])
+def test_dispersion_residual_for_every_mode(m, form):
+    k = belt.wavenumbers(OMEGA, TABLE_1, m=m, sidewall_stiffness=5e4, form=form)
+    a, b, c = belt.dispersion_coefficients(OMEGA, TABLE_1, m=m, sidewall_stiffness=5e4, form=form)
+    res = a[:, None] * k**4 + b[:, None] * k**2 + c[:, None]
+    scale = np.abs(a[:, None] * k**4) + np.abs(b[:, None] * k**2) + np.abs(c[:, None])
+    assert np.max(np.abs(res) / scale) < 1e-12
+    assert np.all(k.imag < 0)
+
+
+def test_paper_form_is_equation_44_with_a_restoring_sidewall():
+    """P1 (44): B'_x k^4 + B'_y ky^4 + T'_x k^2 + T'_y ky^2 - mu' w^2 + K_m = 0, divided by B_x."""
+    b, m, ks, w = LOSSLESS, 2, 4e4, 2 * np.pi * 700.0
+    ky = m * np.pi / b.width
+    phx, phy = b.tension / b.shear_stiffness, b.tension_y / b.shear_stiffness_y
+    ksx2, ksy2 = w**2 * b.mass_per_area / b.shear_stiffness, w**2 * b.mass_per_area / b.shear_stiffness_y
+    kcx2, kcy2 = w**2 * b.rotary_inertia / b.bending_stiffness, w**2 * b.rotary_inertia_y / b.bending_stiffness_y
+    Tx = b.tension - b.bending_stiffness * (ksx2 + kcx2 * (1 + phx))
+    Ty = b.tension_y - b.bending_stiffness_y * (ksy2 + kcy2 * (1 + phy))
+    mu_p = b.mass_per_area - b.rotary_inertia * ksx2  # the paper drops -rho I_y k_sy^2
+    k = belt.wavenumbers(w, b, m=m, sidewall_stiffness=ks, form="paper")
+    # (41) with d2/dx2 -> -k^2, d2/dy2 -> -ky^2: -T' d2w/dx2 -> +T' k^2
+    eq44 = (b.bending_stiffness * (1 + phx) * k**4 + b.bending_stiffness_y * (1 + phy) * ky**4 + Tx * k**2
+            + Ty * ky**2 - mu_p * w**2 + 4 * ks / b.width)
+    assert_allclose(np.abs(eq44), 0, atol=1e-6 * b.bending_stiffness * np.abs(k[0]) ** 4)
+
+
+@pytest.mark.parametrize("m", [1, 2, 3, 4, 6])
+def test_cut_on_is_where_the_lossless_root_goes_to_zero(m):
+    f_c = crossbelt.cut_on_frequency(LOSSLESS, m)
+    below, at, above = belt.wavenumbers(2 * np.pi * np.array([0.97, 1.0, 1.03]) * f_c, LOSSLESS, m=m)[:, 0]
+    assert abs(at) < 1e-5 * abs(above) * 100
+    assert abs(below.imag) > abs(below.real) * 0.999 or below.real == 0  # not propagating below
+    assert above.imag == 0 and above.real > 0  # propagating above
+
+
+@pytest.mark.parametrize("m", [1, 2, 4, 6])
+def test_cut_on_formula_is_the_root_of_the_paper_form(m):
+    assert_allclose(crossbelt.cut_on_frequency(TABLE_1, m, form="paper"),
+                    crossbelt.cut_on_frequency_formula(TABLE_1, m), rtol=1e-8)
+
+
+def test_cut_on_rises_with_mode_order_and_with_cross_belt_tension():
+    f = [crossbelt.cut_on_frequency(TABLE_1, m) for m in range(1, 7)]
+    assert np.all(np.diff(f) > 0)
+    assert crossbelt.cut_on_frequency(replace(TABLE_1, tension_y=4e4), 2) > crossbelt.cut_on_frequency(TABLE_1, 2)
+
+
+def test_exact_form_keeps_the_rotational_cut_on_of_every_mode():
+    """A foundation acts on w only: the rotational cut-on sqrt(S / rho I) is the same for every m."""
+    for m in (0, 2, 4):
+        assert_allclose(crossbelt.rotational_cut_on_frequency(TABLE_1, m), belt.rotational_cut_on(TABLE_1))
+    assert crossbelt.rotational_cut_on_frequency(TABLE_1, 2, form="paper") > belt.rotational_cut_on(TABLE_1)
+
+
+def test_modal_forces_by_projecting_a_smoothed_point_load():
+    """P1 (49): project a narrow Gaussian load on the midline onto each mode.
+
+    A Gaussian of width eps projects onto cos(k_y y) as exp(-(k_y eps)^2 / 2) times the
+    point load's coefficient; onto sin(k_y y) as 0.
+    """
+    b = TABLE_1.width
+    y = np.linspace(-b / 2, b / 2, 20001)
+    eps = b / 400
+    load = np.exp(-0.5 * (y / eps) ** 2) / (eps * np.sqrt(2 * np.pi))  # unit force per unit length of x
+    for m in range(0, 8):
+        phi = crossbelt.mode_shape(y, m, TABLE_1)
+        P = np.trapezoid(load * phi, y) / np.trapezoid(phi**2, y)
+        smoothing = np.exp(-0.5 * (crossbelt.cross_wavenumber(m, TABLE_1) * eps) ** 2)
+        assert_allclose(b * P, crossbelt.modal_force(m) * smoothing, rtol=1e-6, atol=1e-9)
+
+
+def test_sidewall_modal_stiffness_by_orthogonality():
+    """P1 (46): K_s at both edges projected onto mode m, divided by the mode's norm."""
+    b = TABLE_1.width
+    y = np.linspace(-b / 2, b / 2, 20001)
+    for m in range(0, 6):
+        phi = crossbelt.mode_shape(y, m, TABLE_1)
+        edges = crossbelt.mode_shape(np.array([-b / 2, b / 2]), m, TABLE_1)
+        projected = 1e5 * np.sum(edges**2) / np.trapezoid(phi**2, y)
+        assert_allclose(crossbelt.sidewall_modal_stiffness(m, TABLE_1, 1e5), projected, rtol=1e-6)
+
+
+def test_mode_shapes_are_orthogonal_and_largest_at_the_edges():
+    b = TABLE_1.width
+    y = np.linspace(-b / 2, b / 2, 4001)
+    shapes = np.array([crossbelt.mode_shape(y, m, TABLE_1) for m in range(6)])
+    gram = np.trapezoid(shapes[:, None, :] * shapes[None, :, :], y, axis=-1)
+    assert_allclose(gram - np.diag(np.diag(gram)), 0, atol=1e-6)
+    assert_allclose(np.abs(shapes[:, [0, -1]]), 1.0, atol=1e-12)
+
+
+@pytest.mark.parametrize("m", [0, 2, 4, 6])
+def test_modal_input_mobility_is_passive(m):
+    for ks in (0.0, 1e5):
+        assert np.all(crossbelt.modal_mobility(OMEGA, TABLE_1, m, sidewall_stiffness=ks).real >= 0)
+
+
+def test_modes_settle_to_twice_m0_at_the_input():
+    w = 2 * np.pi * np.array([3000.0, 6000.0, 1e4])
+    ratio = np.abs(crossbelt.modal_mobility(w, TABLE_1, 2) / crossbelt.modal_mobility(w, TABLE_1, 0))
+    assert np.all(np.abs(ratio - 2) < 0.2)
+
+
+def test_point_mobility_terms_fall_as_m_to_the_minus_two():
+    w = 2 * np.pi * np.array([200.0, 1000.0, 3000.0])
+    terms = crossbelt.point_mobility_terms(w, TABLE_1, 240)
+    slope = np.log(np.abs(terms[120]) / np.abs(terms[60])) / np.log(2.0)  # m = 240 against m = 120
+    assert_allclose(slope, -2.0, atol=0.05)
+
+
+def test_point_mobility_converges_and_its_tail_estimate_works():
+    w = 2 * np.pi * np.array([200.0, 1000.0, 3000.0])
+    reference = crossbelt.point_mobility(w, TABLE_1, m_max=800, tail=False)
+    reference_tail = crossbelt.point_mobility(w, TABLE_1, m_max=800)
+    assert np.all(np.abs(reference_tail / reference - 1) < 0.01)  # the 800-term sum has converged to 1 %
+    plain = crossbelt.point_mobility(w, TABLE_1, m_max=80, tail=False)
+    with_tail = crossbelt.point_mobility(w, TABLE_1, m_max=80)
+    err_plain = np.abs(plain / reference_tail - 1)
+    err_tail = np.abs(with_tail / reference_tail - 1)
+    assert np.all(err_tail < 0.2 * err_plain)
+    assert np.all(err_tail < 2e-3)
+
+
+def test_point_mobility_away_from_the_force_needs_few_modes():
+    w = 2 * np.pi * 1000.0
+    a = crossbelt.point_mobility(w, TABLE_1, 0.5, m_max=20)
+    b = crossbelt.point_mobility(w, TABLE_1, 0.5, m_max=200)
+    assert_allclose(a, b, rtol=1e-6)
+
+
+def test_odd_modes_are_not_excited_on_the_midline():
+    assert crossbelt.modal_force(3) == 0
+    assert np.all(crossbelt.modal_mobility(OMEGA, TABLE_1, 3) == 0)
+
+
+def test_y_rotary_inertia_term_is_an_option():
+    w = 2 * np.pi * 3000.0
+    k0 = belt.wavenumbers(w, TABLE_1, m=2)
+    k1 = belt.wavenumbers(w, TABLE_1, m=2, y_rotary_inertia=True)
+    assert not np.allclose(k0, k1)
+
+
+@pytest.mark.parametrize("bad", [-1, 1.5, "2", None])
+def test_invalid_mode_order(bad):
+    with pytest.raises(ValueError, match="m must be"):
+        crossbelt.modal_mobility(100.0, TABLE_1, bad)
+
+
+def test_mode_shape_outside_the_belt():
+    with pytest.raises(ValueError, match="y must lie"):
+        crossbelt.mode_shape(0.2, 2, TABLE_1)
