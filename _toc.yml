@@ -9,6 +9,7 @@ parts:
       - file: book/dispersion
       - file: book/mobility
       - file: book/crossbelt
+      - file: book/measurement
   - caption: Exercises
     chapters:
       - file: exercises/regimes
@@ -16,6 +17,7 @@ parts:
       - file: exercises/dispersion
       - file: exercises/mobility
       - file: exercises/crossbelt
+      - file: exercises/measurement
   - caption: Appendices
     chapters:
       - file: book/nomenclature

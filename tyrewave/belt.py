@@ -34,6 +34,7 @@ __all__ = [
     "phase_speed",
     "group_speed",
     "rotation_ratio",
+    "line_force_waves",
     "input_mobility",
     "transfer_mobility",
     "string_mobility",
@@ -308,6 +309,36 @@ def rotation_ratio(omega, belt, k):
     return -1j * k / (1.0 + s * (B * k**2 - w**2 * belt.rotary_inertia))
 
 
+def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
+    """The two waves a line force per width at x = 0 radiates into x > 0, P1 (23)-(34).
+
+    Parameters
+    ----------
+    omega, belt, m, sidewall_stiffness, form, y_rotary_inertia
+        As for :func:`wavenumbers`; omega > 0 for the amplitudes to be finite.
+
+    Returns
+    -------
+    k : ndarray of complex, shape ``omega.shape + (2,)``
+        Root 1 and root 2 [rad/m].
+    V : ndarray of complex, shape ``omega.shape + (2,)``
+        Velocity amplitude of each wave at x = 0 per unit line force per width
+        [m s^-1 / (N m^-1)], so that the velocity at x is
+        ``sum_p V_p exp(-i k_p |x|)`` (P1 (34)) under ``exp(+i omega t)``. The
+        bending rotation of wave p is ``rotation_ratio(omega, belt, k_p) V_p / (i omega)``.
+    """
+    w = _validate.frequency(omega)
+    k = wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, form=form, y_rotary_inertia=y_rotary_inertia)
+    B, s, N = _moduli(belt)
+    kc2 = w**2 * belt.rotary_inertia / B
+    k1, k2 = k[..., 0], k[..., 1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        pref = w / (2.0 * (1.0 + N * s) * (k1**2 - k2**2))
+        amp = lambda kp: (s * (kp**2 - kc2) + 1.0 / B) / kp
+        V = np.stack([pref * amp(k1), -pref * amp(k2)], axis=-1)
+    return k, V
+
+
 def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
     """Velocity at x per line force per width at x = 0, P1 (34).
 
@@ -344,15 +375,12 @@ def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="exac
     """
     w = _validate.frequency(omega)
     xx = np.abs(_validate.position(x))
-    k = wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, form=form, y_rotary_inertia=y_rotary_inertia)
+    k, V = line_force_waves(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, form=form,
+                            y_rotary_inertia=y_rotary_inertia)
     B, s, N = _moduli(belt)
     K = np.broadcast_to(_foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia)[0], w.shape)
-    kc2 = w**2 * belt.rotary_inertia / B
-    k1, k2 = k[..., 0], k[..., 1]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        pref = w / (2.0 * (1.0 + N * s) * (k1**2 - k2**2))
-        term = lambda kp: (s * (kp**2 - kc2) + 1.0 / B) / kp * np.exp(-1j * kp * xx)
-        Y = pref * (term(k1) - term(k2))
+    with np.errstate(invalid="ignore"):
+        Y = V[..., 0] * np.exp(-1j * k[..., 0] * xx) + V[..., 1] * np.exp(-1j * k[..., 1] * xx)
     if np.any(w == 0):
         if belt.tension > 0:
             static = 1.0 / (2.0 * np.sqrt(N * belt.mass_per_area))

@@ -14,7 +14,15 @@ Tolerance policy, fixed before any model value was looked at:
 * ``EQUAL_PARTS`` (10 degrees about -45): "equal real and imaginary parts";
 * ``STIFFNESS_PHASE`` (10 degrees about +90): "a stiffness characteristic";
 * ``NO_PROPAGATION`` (1 %): "no propagation": the transfer mobility 1 m away is
-  below 1 % of the input mobility.
+  below 1 % of the input mobility;
+* ``NO_RESONANCE`` (10 %): "no circumferential resonances": the response of the
+  belt closed into a ring stays within 10 % of the infinite belt's.
+
+The measured wave speeds of P1 section 5 are set beside the virtual
+experiment of :mod:`tyrewave.measurement` with the paper's set-up: the tyre as a
+ring, the pad as a line force (the paper found it "excited the tyre width in
+phase"), transducers 0.3 and 0.45 m from the pad, 40 averages, a noise floor of
+1 %, seed 0.
 
 A statement about a frequency band is evaluated at the band's geometric
 centre. Inequalities ("dominates below 100 Hz") are checked as inequalities.
@@ -27,6 +35,7 @@ import numpy as np
 
 from . import belt as _belt
 from . import crossbelt as _crossbelt
+from . import measurement as _measurement
 from .parameters import BAR, TABLE_1, belt_tension_from_pressure
 
 __all__ = ["Claim", "Verdict", "CLAIMS", "ledger", "markdown_table", "method_table", "SPEED_OF_SOUND_AIR"]
@@ -38,6 +47,7 @@ PURELY_REAL = 10.0
 EQUAL_PARTS = 10.0
 STIFFNESS_PHASE = 10.0
 NO_PROPAGATION = 0.01
+NO_RESONANCE = 0.10
 
 #: Speed of sound in air at 20 degC [m/s], for P1 section 1 and 2.3.
 SPEED_OF_SOUND_AIR = 343.0
@@ -395,6 +405,87 @@ CLAIMS = CLAIMS + (
         "rotational cut-on of m = 2",
         "The model puts it at 2.18 kHz (2.36 kHz with P1 (44) as printed); the paper's own Figure 10 "
         "puts it at 1.5 kHz.",
+    ),
+)
+
+
+def _virtual(method, band):
+    r = _measurement.virtual_experiment(TABLE_1, method=method, ring=True, excitation="line", first=0.3,
+                                        spacing=0.15, averages=40, noise=0.01, seed=0)
+    return float(r.group_speed(band)[0])
+
+
+CLAIMS = CLAIMS + (
+    Claim(
+        "P1-5-no-resonance-above-400", "measurement", "P1 section 5",
+        "Circumferential resonances cease above about 400 Hz, where the phase delay method becomes valid.",
+        400.0, "Hz", "about", ABOUT,
+        lambda: _measurement.ring_ripple_frequency(TABLE_1, 0.0, tol=NO_RESONANCE),
+        "lowest frequency above which |Y_ring / Y_infinite - 1| < 10 % at the pad",
+    ),
+    Claim(
+        "P1-5-radial-group", "measurement", "P1 section 5, Figure 13, eq. (53)",
+        "The radial phase gradient (below 700 Hz) gives a group velocity of 148 m/s.",
+        148.0, "m/s", "about", ABOUT,
+        lambda: _virtual("radial", (400.0, 700.0)),
+        "virtual radial experiment, phase slope fitted over 400-700 Hz",
+    ),
+    Claim(
+        "P1-5-radial-phase", "measurement", "P1 section 5, Figure 13, eq. (51)",
+        "... or a phase speed of 74 m/s (half the group velocity, as for a bending wave).",
+        74.0, "m/s", "about", ABOUT,
+        lambda: float(_belt.phase_speed(_hz(_centre(400, 700)), TABLE_1)[0]),
+        "model phase speed of root 1 at 529 Hz",
+        "The paper halves the group velocity, c_p = c_g / 2, which holds for a pure bending wave. At 530 Hz "
+        "the model belt is also tensioned and shear-flexible: c_g / c_p is 1.4, not 2, and the phase speed "
+        "is 95 m/s.",
+    ),
+    Claim(
+        "P1-5-longitudinal-group", "measurement", "P1 section 5, Figure 15, eqs. (53)-(54)",
+        "Below 500 Hz the longitudinal pairs give a group velocity of 140 m/s.",
+        140.0, "m/s", "about", ABOUT,
+        lambda: _virtual("longitudinal", (300.0, 500.0)),
+        "virtual longitudinal experiment, phase slope fitted over 300-500 Hz",
+    ),
+    Claim(
+        "P1-5-longitudinal-phase", "measurement", "P1 section 5, Figure 15",
+        "... corresponding to a 70 m/s phase speed for bending.",
+        70.0, "m/s", "about", ABOUT,
+        lambda: float(_belt.phase_speed(_hz(_centre(300, 500)), TABLE_1)[0]),
+        "model phase speed of root 1 at 387 Hz",
+        "As for the radial method: the factor 2 between group and phase speed is that of pure bending; "
+        "the model's phase speed at 390 Hz is 87 m/s.",
+    ),
+    Claim(
+        "P1-5-longitudinal-rotational", "measurement", "P1 section 5, Figure 15",
+        "Above 500 Hz a 140 m/s phase speed or group velocity is recorded for the non-dispersive rotational waves.",
+        140.0, "m/s", "about", ABOUT,
+        lambda: _virtual("longitudinal", (500.0, 3000.0)),
+        "virtual longitudinal experiment, phase slope fitted over 500 Hz - 3 kHz",
+        "The number agrees, the wave type does not: in the model the rotational wave cuts on only at "
+        "2.18 kHz; between 500 Hz and 2 kHz the longitudinal pairs see the rotation of root 1 (bending "
+        "giving way to shear), whose group speed is 150-160 m/s.",
+    ),
+    Claim(
+        "P1-6-speeds-70", "measurement", "P1 section 6",
+        "Wave speeds at about 70 m/s were measured and predicted below 500 Hz.",
+        70.0, "m/s", "about", ABOUT,
+        lambda: float(_belt.phase_speed(_hz(_centre(100, 500)), TABLE_1)[0]),
+        "model phase speed of root 1 at 224 Hz",
+    ),
+    Claim(
+        "P1-6-speeds-140", "measurement", "P1 section 6",
+        "Wave speeds of about 140 m/s were measured and predicted around 2 kHz.",
+        140.0, "m/s", "about", ABOUT,
+        lambda: float(_belt.phase_speed(_hz(2000.0), TABLE_1)[0]),
+        "model phase speed of root 1 at 2 kHz",
+    ),
+    Claim(
+        "P1-6-no-modal-above-500", "measurement", "P1 section 6",
+        "Loss factors of 0.15 suggest that no modal behaviour around the belt could occur above 500 Hz.",
+        500.0, "Hz", "at_most", 0.0,
+        lambda: _measurement.ring_ripple_frequency(TABLE_1, 0.0, tol=NO_RESONANCE),
+        "lowest frequency above which the ring's input mobility stays within 10 % of the infinite belt's",
     ),
 )
 

@@ -14,11 +14,13 @@ import numpy as np
 
 from . import belt as _belt
 from . import crossbelt as _crossbelt
+from . import measurement as _measurement
 from .parameters import TABLE_1
 
 __all__ = [
     "Curve", "FigureSpec", "FIGURES", "figure", "render", "write_csv",
-    "p1_fig3", "p1_fig4", "p1_fig6", "p1_fig8", "p1_fig9", "p1_fig10", "p1_fig11", "frequency_axis",
+    "p1_fig3", "p1_fig4", "p1_fig6", "p1_fig8", "p1_fig9", "p1_fig10", "p1_fig11", "p1_fig13", "p1_fig15",
+    "frequency_axis",
 ]
 
 #: Line styles of the papers' captions: solid, long dash, short dash, dash-dot, dotted.
@@ -208,6 +210,35 @@ def p1_fig11(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, modes=(0, 2, 4, 6)
                       "Mobility per width [m s$^{-1}$ / (N m$^{-1}$)]", ylim=(1e-7, 1e-2))
 
 
+def _virtual_phase(fig_id, title, method, belt, spacing, first, noise, averages, seed, ring, excitation):
+    r = _measurement.virtual_experiment(belt, method=method, first=first, spacing=spacing, noise=noise,
+                                        averages=averages, seed=seed, ring=ring, excitation=excitation)
+    curves = (
+        Curve("virtual measurement, phase delay", "rad", r.phase, _style(SOLID)),
+        Curve("infinite belt, root 1: Re(k1) dx", "rad", r.model_phase, _style(DASHED, "0.45")),
+    )
+    return FigureSpec(fig_id, title, "frequency_Hz", r.f, curves, "Frequency [Hz]", "Phase delay [rad]",
+                      xscale="linear", yscale="linear", ylim=(0.0, 40.0))
+
+
+def p1_fig13(belt=TABLE_1, f=None, *, spacing=0.15, first=0.3, noise=0.01, averages=40, seed=0, ring=True,
+             excitation="line"):
+    """Virtual P1 Figure 13: phase delay between two radial accelerometers, P1 (50).
+
+    From :func:`tyrewave.measurement.virtual_experiment` (the analyser's lines,
+    0-6.4 kHz; ``f`` is ignored), with root 1 of the infinite belt for comparison.
+    """
+    return _virtual_phase("P1-13", "Phase slope from two radial accelerometers (virtual)", "radial", belt,
+                          spacing, first, noise, averages, seed, ring, excitation)
+
+
+def p1_fig15(belt=TABLE_1, f=None, *, spacing=0.15, first=0.3, noise=0.01, averages=40, seed=0, ring=True,
+             excitation="line"):
+    """Virtual P1 Figure 15: phase of (a3 - a4) / (a1 - a2) from two pairs of longitudinal accelerometers, P1 (54)."""
+    return _virtual_phase("P1-15", "Phase slope from four longitudinal accelerometers (virtual)", "longitudinal",
+                          belt, spacing, first, noise, averages, seed, ring, excitation)
+
+
 #: The three waves of P1 Figure 3: (panel title, tension, frequency [Hz], root index).
 FIG3_WAVES = (
     ("(a) bending wave: root 1 at 50 Hz, no tension", 0.0, 50.0, 0),
@@ -247,7 +278,7 @@ def p1_fig3(belt=TABLE_1, n=241):
 
 #: Figure id -> function, for the command line and the book.
 FIGURES = {"P1-3": p1_fig3, "P1-4": p1_fig4, "P1-6": p1_fig6, "P1-8": p1_fig8, "P1-9": p1_fig9,
-           "P1-10": p1_fig10, "P1-11": p1_fig11}
+           "P1-10": p1_fig10, "P1-11": p1_fig11, "P1-13": p1_fig13, "P1-15": p1_fig15}
 
 
 def figure(fig_id, **kwargs):

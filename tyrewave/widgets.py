@@ -20,8 +20,8 @@ from . import crossbelt as _crossbelt
 from . import figures as _figures
 from .parameters import BAR, TABLE_1
 
-__all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "dispersion_explorer", "mobility_explorer",
-           "crossbelt_explorer", "belt_from_controls"]
+__all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "ExperimentExplorer", "dispersion_explorer",
+           "mobility_explorer", "crossbelt_explorer", "experiment_explorer", "belt_from_controls"]
 
 _STYLE = {"description_width": "14em"}
 _LAYOUT = W.Layout(width="34em")
@@ -217,3 +217,42 @@ def mobility_explorer():
 def crossbelt_explorer():
     """Explorer of the roots of one cross-belt mode against m = 0 (P1 Figure 10)."""
     return CrossBeltExplorer(_figures.p1_fig10)
+
+
+class ExperimentExplorer(Explorer):
+    """The virtual wave-speed experiment of P1 section 5: spacing, distance from the pad, noise, averaging."""
+
+    #: the band of the phase-slope fit [Hz]
+    band = (400.0, 700.0)
+
+    def make_controls(self):
+        return {
+            "spacing_mm": _slider(W.FloatSlider, "Spacing dx [mm]", value=150.0, min=20.0, max=400.0, step=5.0,
+                                  readout_format=".0f"),
+            "first_mm": _slider(W.FloatSlider, "First transducer from pad [mm]", value=300.0, min=0.0, max=800.0,
+                                step=10.0, readout_format=".0f"),
+            "noise": _slider(W.FloatLogSlider, "Noise floor (relative)", value=0.01, base=10, min=-4, max=0,
+                             step=0.25),
+            "averages": _slider(W.IntSlider, "Averages", value=40, min=1, max=200),
+            "ring": W.Checkbox(value=True, description="Belt closed into a ring", style=_STYLE),
+            "point": W.Checkbox(value=False, description="Pad as a point force (cross-belt modes)", style=_STYLE),
+        }
+
+    def figure_args(self):
+        v = self.values()
+        return TABLE_1, {"spacing": v["spacing_mm"] / 1e3, "first": v["first_mm"] / 1e3, "noise": v["noise"],
+                         "averages": v["averages"], "ring": v["ring"],
+                         "excitation": "point" if v["point"] else "line"}
+
+    def status_text(self, belt, kwargs):
+        from . import measurement
+
+        phase = self.spec.curve("virtual measurement, phase delay").y  # the spec just recomputed
+        c, sigma = measurement.fit_phase_slope(self.spec.x, phase, kwargs["spacing"], self.band)
+        return (f"group speed from the (unweighted) phase slope over {self.band[0]:.0f}-{self.band[1]:.0f} Hz: "
+                f"{c:.0f} &plusmn; {sigma:.0f} m/s (the paper: 148 m/s)")
+
+
+def experiment_explorer():
+    """Explorer of the virtual radial experiment (P1 Figure 13)."""
+    return ExperimentExplorer(_figures.p1_fig13)
