@@ -24,7 +24,7 @@ from collections import namedtuple
 import numpy as np
 
 from . import _validate
-from .conventions import complex_modulus, outgoing_root
+from .conventions import beam_moduli, complex_modulus, outgoing_root
 
 __all__ = [
     "CharacteristicWavenumbers",
@@ -52,12 +52,8 @@ CharacteristicWavenumbers.__doc__ = """k_t, k_b, k_s, k_c of P1 (11)-(14) [rad/m
 
 def _moduli(belt):
     """Complex B, 1/S, N (P1 Appendix A); 1/S = 0 for a belt rigid in shear."""
-    B = complex_modulus(belt.bending_stiffness, belt.bending_loss_factor)
-    s = 0.0 if np.isinf(belt.shear_stiffness) else 1.0 / complex_modulus(
-        belt.shear_stiffness, belt.shear_loss_factor
-    )
-    N = complex_modulus(belt.tension, belt.tension_loss_factor)
-    return B, s, N
+    return beam_moduli(belt.bending_stiffness, belt.shear_stiffness, belt.tension,
+                       belt.bending_loss_factor, belt.shear_loss_factor, belt.tension_loss_factor)
 
 
 def _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia=False):

@@ -26,7 +26,7 @@ away from the source, in this convention).
 
 import numpy as np
 
-__all__ = ["TIME_CONVENTION", "complex_modulus", "outgoing_root", "velocity_from_displacement"]
+__all__ = ["TIME_CONVENTION", "complex_modulus", "beam_moduli", "outgoing_root", "velocity_from_displacement"]
 
 #: The harmonic factor every complex amplitude of the package carries.
 TIME_CONVENTION = "exp(+i omega t), waves exp(-i k x)"
@@ -49,6 +49,19 @@ def complex_modulus(modulus, loss_factor):
         under ``exp(+i omega t)`` (P1 Appendix A).
     """
     return np.asarray(modulus) * (1.0 + 1j * np.asarray(loss_factor))
+
+
+def beam_moduli(bending, shear, tension, bending_loss, shear_loss, tension_loss):
+    """Complex bending stiffness, shear compliance and tension of a beam (P1 Appendix A).
+
+    Returns
+    -------
+    B, s, N : complex
+        ``B (1 + i eta_1)``, ``1 / (S (1 + i eta_2))`` (0 for ``S = inf``, a beam
+        rigid in shear) and ``N (1 + i eta_3)``.
+    """
+    s = 0.0 if np.isinf(shear) else 1.0 / complex_modulus(shear, shear_loss)
+    return complex_modulus(bending, bending_loss), s, complex_modulus(tension, tension_loss)
 
 
 def outgoing_root(k):

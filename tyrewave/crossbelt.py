@@ -34,7 +34,7 @@ The final term of mu' in P1 (39), ``-rho I_y k_sy^2``, is dropped by the paper
 import numpy as np
 
 from . import _validate
-from .conventions import complex_modulus
+from .conventions import beam_moduli
 
 __all__ = [
     "cross_wavenumber",
@@ -85,12 +85,9 @@ def sidewall_modal_stiffness(m, belt, sidewall_stiffness):
 
 
 def _moduli_y(belt):
-    B = complex_modulus(belt.bending_stiffness_y, belt.bending_loss_factor)
-    s = 0.0 if np.isinf(belt.shear_stiffness_y) else 1.0 / complex_modulus(
-        belt.shear_stiffness_y, belt.shear_loss_factor
-    )
-    N = complex_modulus(belt.tension_y, belt.tension_loss_factor)
-    return B, s, N
+    """Complex B_y, 1/S_y, N_y, with the belt's loss factors."""
+    return beam_moduli(belt.bending_stiffness_y, belt.shear_stiffness_y, belt.tension_y,
+                       belt.bending_loss_factor, belt.shear_loss_factor, belt.tension_loss_factor)
 
 
 def modal_stiffness(omega, belt, m, *, sidewall_stiffness=0.0, y_rotary_inertia=False):
