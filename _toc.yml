@@ -10,6 +10,9 @@ parts:
       - file: book/mobility
       - file: book/crossbelt
       - file: book/measurement
+  - caption: "Paper 2: radial force transmission to the hub"
+    chapters:
+      - file: book/sidewall_static
   - caption: Exercises
     chapters:
       - file: exercises/regimes
@@ -18,6 +21,7 @@ parts:
       - file: exercises/mobility
       - file: exercises/crossbelt
       - file: exercises/measurement
+      - file: exercises/sidewall_static
   - caption: Appendices
     chapters:
       - file: book/nomenclature

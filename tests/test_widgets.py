@@ -55,3 +55,17 @@ def test_crossbelt_explorer_mode_and_tension():
     k4 = belt.wavenumbers(2 * np.pi * ex.f, b, m=4)
     assert_allclose(ex.lines[2].get_ydata(), np.abs(k4[:, 0].real))
     assert f"{crossbelt.cut_on_frequency(b, 4):.0f} Hz" in ex.status.value
+
+
+def test_sidewall_explorer_load_moves_the_angle():
+    from tyrewave import sidewall as sw
+    from tyrewave.parameters import SIDEWALL_TABLE_1
+
+    ex = widgets.sidewall_explorer()
+    ex.controls["load"].value = -0.5
+    s = SIDEWALL_TABLE_1
+    t = sw.angle_under_load(-0.5 * s.pressure * s.width, s)
+    K = np.abs(sw.dynamic_stiffness(2 * np.pi * ex.f, s, theta=t))
+    below = ex.f <= sw.ring_frequency(s, t)
+    assert_allclose(ex.lines[0].get_ydata()[below], K[below])
+    assert f"{np.degrees(t):.1f}" in ex.status.value

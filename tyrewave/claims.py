@@ -36,6 +36,8 @@ import numpy as np
 from . import belt as _belt
 from . import crossbelt as _crossbelt
 from . import measurement as _measurement
+from . import sidewall as _sidewall
+from .parameters import SIDEWALL_FIG7, SIDEWALL_TABLE_1
 from .parameters import BAR, TABLE_1, belt_tension_from_pressure
 
 __all__ = ["Claim", "Verdict", "CLAIMS", "ledger", "markdown_table", "method_table", "SPEED_OF_SOUND_AIR"]
@@ -486,6 +488,113 @@ CLAIMS = CLAIMS + (
         500.0, "Hz", "at_most", 0.0,
         lambda: _measurement.ring_ripple_frequency(TABLE_1, 0.0, tol=NO_RESONANCE),
         "lowest frequency above which the ring's input mobility stays within 10 % of the infinite belt's",
+    ),
+)
+
+
+def _sidewall_static(s):
+    """Static input stiffness K_b + K_T of one sidewall at its equilibrium angle [N/m^2]."""
+    return float(_sidewall.dynamic_stiffness(0.0, s).real)
+
+
+def _exponent(make, values):
+    """d ln K / d ln x at the middle of two values of a Sidewall parameter (a centred log difference)."""
+    k = [_sidewall_static(make(v)) for v in values]
+    return float(np.log(k[1] / k[0]) / np.log(values[1] / values[0]))
+
+
+_THIN_PLATE_NOTE = (
+    "The preset takes B_s = 17 N m from P1 Table 1 (the only value given), which makes the arc's bending "
+    "stiffness about as large as the pressure's at 2 bar. The thin-plate value E_s t_s^3 / 12 = 1.9 N m of P2's "
+    "own E_s and t_s (Figure 12) makes it a tenth; the chapter shows that the statement holds with it."
+)
+
+CLAIMS = CLAIMS + (
+    Claim(
+        "P2-2-eq8-error-45", "sidewall", "P2 section 2, eq. (8)",
+        "The small-angle ratio (8) has a 6 % error around typical equilibrium angles of 45 degrees.",
+        0.06, "-", "about", ABOUT,
+        lambda: float(abs(_sidewall.displacement_ratio_small_angle(np.pi / 4)
+                          / _sidewall.displacement_ratio_printed(np.pi / 4) - 1)),
+        "|(8) / (6) - 1| at 45 degrees, both as printed",
+        "Between the paper's own two forms. Against the ratio that follows from (3)-(5), (8) is wrong by a "
+        "factor of about 3.5 at 45 degrees (see the errata).",
+    ),
+    Claim(
+        "P2-2-eq8-error-90", "sidewall", "P2 section 2, eq. (8)",
+        "At the limit of pi/2 the error of (8) is a maximum of 50 %.",
+        0.50, "-", "about", ABOUT,
+        lambda: float(abs(_sidewall.displacement_ratio_small_angle(np.pi / 2)
+                          / _sidewall.displacement_ratio_printed(np.pi / 2) - 1)),
+        "|(8) / (6) - 1| at 90 degrees, both as printed",
+    ),
+    Claim(
+        "P2-2-eq20-aspect", "sidewall", "P2 section 2.3, eq. (20)",
+        "At the unloaded equilibrium the stiffness is approximately K_T = (3P/2)(b/l_s)^3.",
+        1.0, "-", "about", ABOUT,
+        lambda: float(_sidewall.tension_stiffness_aspect(SIDEWALL_TABLE_1)
+                      / _sidewall.tension_stiffness(_sidewall.equilibrium_angle(SIDEWALL_TABLE_1),
+                                                    SIDEWALL_TABLE_1).real),
+        "(20) / (17) at theta_0, P1 Table 1 sidewall (l_s/b = 0.625)",
+        "(20) takes theta_0 = l_s/b and the leading term of (18); at l_s/b = 0.625, theta_0 = 31 degrees is "
+        "not small and (20) is 46 % low. It is the small-angle limit (the tests check it for l_s/b <= 0.2).",
+    ),
+    Claim(
+        "P2-2-eq21-minimum", "sidewall", "P2 section 2.3, eq. (21)",
+        "The stiffness takes its minimum P pi / 4 at theta = pi/2.",
+        float(SIDEWALL_TABLE_1.pressure * np.pi / 4), "N/m^2", "about", ARITHMETIC,
+        lambda: float(np.min(_sidewall.tension_stiffness(np.linspace(0.05, np.pi / 2, 500), SIDEWALL_TABLE_1).real)),
+        "smallest K_T of (17) over (0, pi/2], 2 bar",
+    ),
+    Claim(
+        "P2-2-tension-table-1", "sidewall", "P2 (2), (56) against P1 Table 1",
+        "The sidewall tension N_y = P l_s / (2 theta_0) (P1 Table 1 gives N_s = 2.0e4 N/m, static).",
+        2.0e4, "N/m", "about", ABOUT,
+        lambda: float(_sidewall.sidewall_tension(_sidewall.equilibrium_angle(SIDEWALL_TABLE_1), SIDEWALL_TABLE_1)),
+        "P l_s / (2 theta_0) at 2 bar, l_s = 0.1 m, b = 0.16 m",
+    ),
+    Claim(
+        "P2-2-ring-400", "sidewall", "P2 section 2.4, eq. (28)",
+        "With the parameters of P1 Table 1 the ring frequency is around 400 Hz.",
+        400.0, "Hz", "about", ABOUT,
+        lambda: float(_sidewall.ring_frequency(SIDEWALL_TABLE_1)),
+        "(28) with E_s = 6.7e7 N/m^2 (P2 Figure 12), rho_s = 1.6e3 kg/m^3",
+    ),
+    Claim(
+        "P2-1-ring-500", "sidewall", "P2 section 1",
+        "The sidewall model is not accurate between about 200 Hz and the ring frequency of the sidewall around 500 Hz.",
+        500.0, "Hz", "about", ABOUT,
+        lambda: float(_sidewall.ring_frequency(SIDEWALL_TABLE_1)),
+        "(28), as above",
+        "The paper gives the ring frequency as about 300 Hz, 400 Hz and 500 Hz in different places; its E_s "
+        "is not given with Table 1. With E_s = 6.7e7 N/m^2 it is 350 Hz; 500 Hz needs E_s = 1.4e8 N/m^2.",
+    ),
+    Claim(
+        "P2-2-bending-low-pressure", "sidewall", "P2 section 2.4, Figure 7",
+        "Only at low pressures does the sidewall bending become significant (at 2 bar its share is small).",
+        0.2, "-", "at_most", 0.0,
+        lambda: float(_sidewall.arc_bending_stiffness(_sidewall.equilibrium_angle(SIDEWALL_FIG7), SIDEWALL_FIG7).real
+                      / _sidewall_static(SIDEWALL_FIG7)),
+        "K_b / (K_b + K_T) at 2 bar, l_s = 0.08 m, b = 0.2 m; 'small' taken as at most 20 %",
+        _THIN_PLATE_NOTE,
+    ),
+    Claim(
+        "P2-2-proportional-pressure", "sidewall", "P2 section 2.4, Figure 7",
+        "The stiffness is proportional to the pressure.",
+        1.0, "-", "about", ABOUT,
+        lambda: _exponent(lambda p: replace(SIDEWALL_FIG7, pressure=p), (1.9 * BAR, 2.1 * BAR)),
+        "d ln K_s(0) / d ln P at 2 bar, l_s = 0.08 m, b = 0.2 m",
+        _THIN_PLATE_NOTE,
+    ),
+    Claim(
+        "P2-2-cube-aspect", "sidewall", "P2 section 2.4, Figure 8",
+        "The stiffness increases roughly in accordance with the cube of b/l_s.",
+        3.0, "-", "about", ABOUT,
+        lambda: _exponent(lambda b: replace(SIDEWALL_FIG7, width=b), (0.14, 0.16)),
+        "d ln K_s(0) / d ln b at b = 0.15 m, l_s = 0.08 m, 2 bar",
+        "Even the pressure's share alone rises only as (b/l_s)^2.2 here, and with the thin-plate B_s = 1.9 N m "
+        "the whole as (b/l_s)^2.1: the cube law (20) is the small-angle limit, and theta_0 = 27 degrees at "
+        "b = 0.15 m. The preset's B_s = 17 N m lowers the exponent further, to 1.8.",
     ),
 )
 

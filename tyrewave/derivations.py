@@ -213,3 +213,78 @@ def equation_34_printed():
         (1 / k1) * ((k1**2 - kc2) + S / B) * sp.exp(-sp.I * k1 * x)
         - (1 / k2) * ((k2**2 - kc2) + S / B) * sp.exp(-sp.I * k2 * x)
     )
+
+
+# --------------------------------------------------------------------------- P2 section 2: the sidewall
+def sidewall_symbols():
+    """theta, l_s, b, P, B_s (positive)."""
+    return dict(zip(("theta", "ls", "b", "P", "Bs"), sp.symbols("theta l_s b P B_s", positive=True)))
+
+
+def sidewall_displacement_ratio():
+    """P2 (6): w_s/w from (3)-(5), derived, and as printed.
+
+    Returns
+    -------
+    derived, printed : sympy.Expr
+    """
+    s = sidewall_symbols()
+    t, ls = s["theta"], s["ls"]
+    h = ls * sp.sin(t) / t  # (3)
+    ws = ls * (1 - sp.cos(t)) / (2 * t)  # (4)
+    derived = sp.simplify(sp.diff(ws, t) / sp.diff(h, t))  # (5)
+    printed = t / 2 * (t * sp.cos(t) + sp.sin(t)) / (t * sp.cos(t) - sp.sin(t))
+    return derived, printed
+
+
+def sidewall_volume_slope():
+    """P2 (14) against the derivative of (13): returns (d(13)/d theta, printed (14))."""
+    s = sidewall_symbols()
+    t, ls, b = s["theta"], s["ls"], s["b"]
+    V = b * ls * (sp.sin(t) / t + (ls / b) / (2 * t) * (1 - sp.sin(2 * t) / (2 * t)))
+    printed = b * ls / t**2 * (t * sp.cos(t) - sp.sin(t)) * (1 - ls * sp.cos(t) / (b * t))
+    return sp.diff(V, t), printed
+
+
+def sidewall_tension_stiffness():
+    """P2 (15)-(18): K_T from (11) and (3), the printed (17), and (18) from (7).
+
+    Returns
+    -------
+    dict
+        ``"derived"`` (15) evaluated, ``"printed_17"``, ``"small_angle"`` (17) with the
+        truncations (7) substituted, ``"printed_18"``.
+    """
+    s = sidewall_symbols()
+    t, ls, b, P = s["theta"], s["ls"], s["b"], s["P"]
+    F = P * (ls * sp.cos(t) / t - b)  # (11)
+    h = ls * sp.sin(t) / t  # (3)
+    derived = sp.simplify(sp.diff(F, t) / 2 / sp.diff(h, t))
+    printed_17 = -P / 2 * (t * sp.sin(t) + sp.cos(t)) / (t * sp.cos(t) - sp.sin(t))
+    trunc = {sp.sin(t): t - t**3 / 6, sp.cos(t): 1 - t**2 / 2}
+    small = sp.simplify(printed_17.subs(trunc))
+    printed_18 = P * (6 + 3 * t**2 - t**4) / (4 * t**3)
+    return {"derived": derived, "printed_17": printed_17, "small_angle": small, "printed_18": printed_18}
+
+
+def sidewall_arc_bending():
+    """P2 (22)-(26): the pinned arc's stiffness by complementary energy, and its small-angle series.
+
+    Returns
+    -------
+    dict
+        ``"derived"`` K_b from (22)-(24); ``"printed_25"``; ``"series"`` the leading
+        term of (25) at small theta0 (30 B_s / (theta0^2 l_s^3)); ``"printed_26"``.
+    """
+    s = sidewall_symbols()
+    t0, ls, Bs = s["theta"], s["ls"], s["Bs"]
+    F, th = sp.symbols("F vartheta", real=True)
+    R = ls / (2 * t0)
+    M = F * R * (sp.cos(th) - sp.cos(t0))  # (22)
+    C = sp.integrate(M**2 / (2 * Bs) * R, (th, -t0, t0))  # (23)
+    w = sp.diff(C, F)  # (24)
+    derived = sp.simplify(F / w)
+    printed_25 = 16 * Bs / ls**3 * t0**3 / (4 * t0 + 2 * t0 * sp.cos(2 * t0) - 3 * sp.sin(2 * t0))
+    series = sp.limit(printed_25 * t0**2, t0, 0) / t0**2
+    return {"derived": derived, "printed_25": printed_25, "series": series,
+            "printed_26": 32 * Bs / (t0**2 * ls**3)}

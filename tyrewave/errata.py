@@ -119,4 +119,33 @@ ERRATA = (
         "m = 2 of Figure 10). The figures seem to have been computed with that term.",
         "tests/test_errata.py::test_the_papers_rotational_cut_on_needs_the_dropped_term",
     ),
+    Erratum(
+        "P2-eq6-ratio", "P2 section 2, eqs. (6), (8)-(10), (27)",
+        r"\frac{w_s}{w} = \frac{\theta}{2}\,\frac{\theta\cos\theta + \sin\theta}{\theta\cos\theta - \sin\theta} \approx -\frac{3}{\theta} + \theta",
+        r"\frac{w_s}{w} = \frac{d\hat w_s/d\theta}{d\hat w/d\theta} = \frac{\theta\sin\theta - 1 + \cos\theta}{2(\theta\cos\theta - \sin\theta)} \approx -\frac{3}{4\theta}",
+        "Differentiating the height (3) and the bulge (4) of the arc and dividing, as (5) says, gives the "
+        "second form (sympy: tyrewave.derivations.sidewall_displacement_ratio); the printed (6) is about four "
+        "times larger at small angles. (8), the tension (9), the dynamic force (10) and the mass term of (27) "
+        "carry the printed ratio. The package computes the dynamic mass from the derived ratio "
+        "(form='exact'; form='paper' keeps (27)): the sidewall's own resonance moves from 141 Hz (printed) to "
+        "240 Hz (derived) for the P1 Table 1 sidewall.",
+        "tests/test_sidewall.py::test_printed_equation_6_does_not_follow_from_3_to_5",
+    ),
+    Erratum(
+        "P2-eq16-derivatives", "P2 section 2.3, eq. (16)",
+        r"\frac12\frac{dF}{d\theta} = -\frac{Pl_s}{2\theta}\left(\sin\theta\,\frac{\cos\theta}{\theta}\right), \quad \frac{d\hat w}{d\theta} = \frac1\theta\left(\cos\theta - \frac{\sin\theta}{\theta}\right)",
+        r"\frac12\frac{dF}{d\theta} = -\frac{Pl_s}{2\theta}\left(\sin\theta + \frac{\cos\theta}{\theta}\right), \quad \frac{d\hat w}{d\theta} = \frac{l_s}{\theta}\left(\cos\theta - \frac{\sin\theta}{\theta}\right)",
+        "A plus sign printed as a product and a missing l_s: the derivatives of (11) and (3). Their ratio, (17), "
+        "is printed correctly.",
+        "tests/test_sidewall.py::test_tension_stiffness_is_force_slope_over_height_slope",
+    ),
+    Erratum(
+        "P2-eq26-coefficient", "P2 section 2.4, eq. (26)",
+        r"K_b \approx \frac{32B_s}{\theta_0^2 l_s^3}",
+        r"K_b \approx \frac{30B_s}{\theta_0^2 l_s^3}",
+        "The denominator of (25), 4 theta + 2 theta cos 2 theta - 3 sin 2 theta, vanishes to third order; its "
+        "series starts at (8/15) theta^5, which gives 30. The truncations (7) applied to sin 2 theta and "
+        "cos 2 theta do not reach that order. The package uses (25) itself.",
+        "tests/test_sidewall.py::test_arc_bending_stiffness_against_the_strain_energy_integrated_numerically",
+    ),
 )

@@ -15,12 +15,14 @@ import numpy as np
 from . import belt as _belt
 from . import crossbelt as _crossbelt
 from . import measurement as _measurement
+from . import sidewall as _sidewall
+from .parameters import BAR, SIDEWALL_FIG7, SIDEWALL_TABLE_1
 from .parameters import TABLE_1
 
 __all__ = [
     "Curve", "FigureSpec", "FIGURES", "figure", "render", "write_csv",
     "p1_fig3", "p1_fig4", "p1_fig6", "p1_fig8", "p1_fig9", "p1_fig10", "p1_fig11", "p1_fig13", "p1_fig15",
-    "frequency_axis",
+    "p2_fig4", "p2_fig5", "p2_fig7", "p2_fig8", "sidewall_arcs", "sidewall_stiffness_spectrum", "frequency_axis",
 ]
 
 #: Line styles of the papers' captions: solid, long dash, short dash, dash-dot, dotted.
@@ -239,6 +241,126 @@ def p1_fig15(belt=TABLE_1, f=None, *, spacing=0.15, first=0.3, noise=0.01, avera
                           belt, spacing, first, noise, averages, seed, ring, excitation)
 
 
+def p2_fig4(sidewall=SIDEWALL_TABLE_1, n=300):
+    """P2 Figure 4: cavity volume (13) against theta / cos(theta), normalised by its value at theta_0."""
+    t = np.linspace(0.05, 1.45, n)
+    V = _sidewall.cavity_volume(t, sidewall)
+    V0 = _sidewall.cavity_volume(_sidewall.equilibrium_angle(sidewall), sidewall)
+    curves = (Curve("cavity volume V / V(theta_0)", "-", V / V0, _style(SOLID)),)
+    return FigureSpec("P2-4", "Cavity volume as a function of angle", "theta_over_cos_theta", t / np.cos(t), curves,
+                      "theta / cos(theta) [-]  (equilibrium where it equals l_s / b)", "V / V(theta_0) [-]",
+                      xscale="linear", yscale="linear")
+
+
+def p2_fig5(sidewall=SIDEWALL_TABLE_1, n=300):
+    """P2 Figure 5: normalised stiffness K_T / P (17) and static force F / (P b) (19) against theta."""
+    t = np.linspace(0.1, np.pi / 2, n)
+    F = _sidewall.static_force(t, sidewall) / (sidewall.pressure * sidewall.width)
+    curves = (
+        Curve("normalised sidewall stiffness K_T / P", "1/m", _sidewall.tension_stiffness(t, sidewall).real
+              / sidewall.pressure, _style(SOLID)),
+        Curve("normalised force F / (P b), tension", "-", np.where(F >= 0, F, np.nan), _style(DOTTED)),
+        Curve("normalised force F / (P b), compression", "-", np.where(F < 0, F, np.nan), _style(DASH_DOT)),
+    )
+    return FigureSpec("P2-5", "Sidewall stiffness and static load as a function of angle", "theta_rad", t, curves,
+                      "theta [rad]", "K_T / P [1/m] and F / (P b) [-]", xscale="linear", yscale="linear",
+                      ylim=(-1.5, 12.0))
+
+
+def _below_ring(f, sidewall):
+    K = _sidewall.dynamic_stiffness(2 * np.pi * f, sidewall)
+    return np.where(f <= _sidewall.ring_frequency(sidewall), np.abs(K), np.nan)
+
+
+def p2_fig7(sidewall=SIDEWALL_FIG7, f=None, *, pressures_bar=(2.0, 1.0, 0.5, 0.25)):
+    """P2 Figure 7, below the ring frequency: |K_s| of (27) for several pressures (b = 0.2 m, l_s = 0.08 m).
+
+    Each curve ends at its ring frequency (28); the straightened sidewall above it is P2 section 3.
+    """
+    f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
+    styles = (DOTTED, DASH_DOT, SOLID, DASHED)
+    curves = tuple(
+        Curve(f"{p:g} bar", "N/m^2", _below_ring(f, replace(sidewall, pressure=p * BAR)), _style(ls))
+        for p, ls in zip(pressures_bar, styles)
+    )
+    return FigureSpec("P2-7", "Input sidewall dynamic stiffness against pressure (below the ring frequency)",
+                      "frequency_Hz", f, curves, "Frequency [Hz]", "|K_s| [N/m$^2$]", ylim=(1e4, 1e8))
+
+
+def p2_fig8(sidewall=SIDEWALL_FIG7, f=None, *, widths=(0.2, 0.15, 0.1)):
+    """P2 Figure 8, below the ring frequency: |K_s| for several belt widths at 2 bar, l_s = 0.08 m."""
+    f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
+    styles = (DASHED, SOLID, DOTTED)
+    curves = tuple(
+        Curve(f"l_s = {sidewall.length:g} m, b = {b:g} m", "N/m^2", _below_ring(f, replace(sidewall, width=b)),
+              _style(ls))
+        for b, ls in zip(widths, styles)
+    )
+    return FigureSpec("P2-8", "Input sidewall dynamic stiffness against aspect ratio (below the ring frequency)",
+                      "frequency_Hz", f, curves, "Frequency [Hz]", "|K_s| [N/m$^2$]", ylim=(1e4, 1e8))
+
+
+def sidewall_stiffness_spectrum(sidewall=SIDEWALL_TABLE_1, f=None, *, load=0.0):
+    """|K_s| below the ring frequency at the angle a static load sets, exact and as P2 (27) prints it.
+
+    ``load`` is the static force per length as a fraction of P b (P2 (19)); 0 is
+    the unloaded tyre. Both curves end at the ring frequency (28).
+    """
+    f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
+    t = _sidewall.angle_under_load(load * sidewall.pressure * sidewall.width, sidewall) if sidewall.pressure > 0 \
+        else _sidewall.equilibrium_angle(sidewall)
+    below = f <= _sidewall.ring_frequency(sidewall, t)
+    curves = tuple(
+        Curve(label, "N/m^2", np.where(below, np.abs(_sidewall.dynamic_stiffness(2 * np.pi * f, sidewall, theta=t,
+                                                                                 form=form)), np.nan), _style(ls))
+        for label, form, ls in (("|K_s|, exact geometry", "exact", SOLID), ("|K_s|, P2 (27)", "paper", DASHED))
+    )
+    return FigureSpec("sidewall-K", "Input dynamic stiffness of one sidewall below its ring frequency",
+                      "frequency_Hz", f, curves, "Frequency [Hz]", "|K_s| [N/m$^2$]", ylim=(1e4, 1e8))
+
+
+def sidewall_arcs(sidewall=SIDEWALL_TABLE_1, angles=None):
+    """A drawing in the spirit of P2 Figures 2, 3 and 6: the half section at several sidewall angles.
+
+    Each sidewall is the inextensible arc of length l_s at half-angle theta (radius
+    l_s / (2 theta)) from the hub line to the belt edge; the belt spans b between
+    the two. The dots are the arcs' centres; their signed distance O-O =
+    l_s cos(theta) / theta - b is the effective length on which the pressure acts
+    in (11): zero at the equilibrium angle (12), where the two arcs lie on one
+    circle, negative under a compressive load.
+    """
+    from matplotlib.figure import Figure
+
+    t0 = _sidewall.equilibrium_angle(sidewall)
+    angles = (0.5 * t0, t0, min(1.6 * t0, 1.5)) if angles is None else angles
+    fig = Figure(figsize=(7.0, 3.0), dpi=100)
+    axes = fig.subplots(1, len(angles))
+    b = sidewall.width
+    for ax, t in zip(np.atleast_1d(axes), angles):
+        h = _sidewall.height(t, sidewall)
+        R = _sidewall.arc_radius(t, sidewall)
+        phi = np.linspace(-t, t, 60)
+        for side in (-1, 1):
+            # arc from (side b/2, 0) to (side b/2, h), bulging outwards
+            cx = side * (b / 2 - R * np.cos(t))
+            ax.plot(cx + side * R * np.cos(phi), h / 2 + R * np.sin(phi), color="black", lw=1.6)
+        ax.plot([-b / 2, b / 2], [h, h], color="black", lw=3.0)
+        ax.plot([-b / 2 - 0.02, b / 2 + 0.02], [0, 0], color="0.5", lw=1.0)
+        oo = sidewall.length * np.cos(t) / t - b  # O-O, the effective length of (11): between the arc centres
+        centres = np.array([-(b / 2 - R * np.cos(t)), b / 2 - R * np.cos(t)])
+        ax.plot(centres, [h / 2, h / 2], "o", color="0.3", ms=3)
+        if abs(oo) > 1e-6:
+            ax.annotate("", xy=(centres[0], h / 2), xytext=(centres[1], h / 2),
+                        arrowprops={"arrowstyle": "<->", "color": "0.4"})
+        label = "equilibrium" if np.isclose(t, t0) else ("loaded (compression)" if t > t0 else "pulled out")
+        ax.set_title(f"theta = {np.degrees(t):.0f} deg, {label}", fontsize=8)
+        ax.text(0, h * 0.62, f"O-O = {oo * 1e3:+.0f} mm", fontsize=7, ha="center", color="0.3")
+        ax.set_aspect("equal")
+        ax.axis("off")
+    fig.tight_layout()
+    return fig
+
+
 #: The three waves of P1 Figure 3: (panel title, tension, frequency [Hz], root index).
 FIG3_WAVES = (
     ("(a) bending wave: root 1 at 50 Hz, no tension", 0.0, 50.0, 0),
@@ -278,7 +400,8 @@ def p1_fig3(belt=TABLE_1, n=241):
 
 #: Figure id -> function, for the command line and the book.
 FIGURES = {"P1-3": p1_fig3, "P1-4": p1_fig4, "P1-6": p1_fig6, "P1-8": p1_fig8, "P1-9": p1_fig9,
-           "P1-10": p1_fig10, "P1-11": p1_fig11, "P1-13": p1_fig13, "P1-15": p1_fig15}
+           "P1-10": p1_fig10, "P1-11": p1_fig11, "P1-13": p1_fig13, "P1-15": p1_fig15,
+           "P2-4": p2_fig4, "P2-5": p2_fig5, "P2-7": p2_fig7, "P2-8": p2_fig8}
 
 
 def figure(fig_id, **kwargs):

@@ -5,11 +5,11 @@ Every field carries its unit and the paper's symbol. Parameter studies use
 here is ever mutated.
 """
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-__all__ = ["Belt", "TABLE_1", "belt_tension_from_pressure", "BAR"]
+__all__ = ["Belt", "Sidewall", "TABLE_1", "SIDEWALL_TABLE_1", "SIDEWALL_FIG7", "belt_tension_from_pressure", "BAR"]
 
 #: One bar [Pa].
 BAR = 1.0e5
@@ -153,3 +153,54 @@ TABLE_1_ROWS = (
     ("Belt width", "b", "Belt", "Note", 0.16, "m", "width"),
     ("Belt 'diameter' (used as radius)", "R", "Belt", "Note", 0.3, "m", "radius"),
 )
+
+
+@dataclass(frozen=True, kw_only=True)
+class Sidewall:
+    """The tyre sidewall of Pinnington (2002), P2, per unit length of belt.
+
+    An inextensible pressurised membrane arc of length l_s spanning, with its
+    twin on the other side, a belt of width b (P2 Figure 2), with a bending
+    stiffness, and a longitudinal modulus, density and thickness for the waves
+    above its ring frequency (P2 section 3).
+    """
+
+    length: float  #: l_s, length of the sidewall arc [m]
+    width: float  #: b, width of the belt the two sidewalls hold [m]
+    pressure: float  #: P, inflation pressure (gauge) [Pa]
+    bending_stiffness: float  #: B_s, bending stiffness per width of sidewall [N m]
+    modulus: float  #: E_s, longitudinal (Young's) modulus of the sidewall [N/m^2]
+    density: float  #: rho_s, density of the sidewall [kg/m^3]
+    thickness: float  #: t_s, thickness of the sidewall [m]
+    bending_loss_factor: float = 0.0  #: eta on B_s [-]
+    tension_loss_factor: float = 0.0  #: eta on the pressure-borne tension stiffness [-]
+
+    def __post_init__(self):
+        for name in ("length", "width", "bending_stiffness", "modulus", "density", "thickness"):
+            _check(name, getattr(self, name))
+        for name in ("pressure", "bending_loss_factor", "tension_loss_factor"):
+            _check(name, getattr(self, name), low_open=False)
+
+    @property
+    def mass_per_area(self):
+        """mu_s = rho_s t_s [kg/m^2]."""
+        return self.density * self.thickness
+
+    @property
+    def modal_mass(self):
+        """m_s, modal mass per unit length of belt, "approximately the mass/2" of a sidewall [kg/m]."""
+        return self.mass_per_area * self.length / 2
+
+
+#: The sidewall of P1 Table 1 at 2 bar: l_s = 0.1 m, b = 0.16 m, B_s = 17 N m (700 Hz),
+#: bending loss factor 0.15; rho_s = 1.6e3 kg/m^3 (the tyre rubber of Table 1).
+#: E_s = 6.7e7 N/m^2 and t_s = 7e-3 m are the values of the caption of P2 Figure 12
+#: (P1 gives none); the text of P2 section 3 also uses E_s = 3e7 N/m^2. No tension
+#: loss factor is given: 0.
+SIDEWALL_TABLE_1 = Sidewall(
+    length=0.1, width=0.16, pressure=2 * BAR, bending_stiffness=17.0, modulus=6.7e7, density=1.6e3,
+    thickness=7e-3, bending_loss_factor=0.15,
+)
+
+#: The sidewall of P2 Figures 7 and 8 (b = 0.2 m, l_s = 0.08 m, 2 bar), otherwise as SIDEWALL_TABLE_1.
+SIDEWALL_FIG7 = replace(SIDEWALL_TABLE_1, length=0.08, width=0.2)

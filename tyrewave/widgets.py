@@ -18,10 +18,11 @@ from PIL import Image
 
 from . import crossbelt as _crossbelt
 from . import figures as _figures
-from .parameters import BAR, TABLE_1
+from .parameters import BAR, SIDEWALL_TABLE_1, TABLE_1
 
-__all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "ExperimentExplorer", "dispersion_explorer",
-           "mobility_explorer", "crossbelt_explorer", "experiment_explorer", "belt_from_controls"]
+__all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "ExperimentExplorer", "SidewallExplorer",
+           "dispersion_explorer", "mobility_explorer", "crossbelt_explorer", "experiment_explorer",
+           "sidewall_explorer", "belt_from_controls"]
 
 _STYLE = {"description_width": "14em"}
 _LAYOUT = W.Layout(width="34em")
@@ -256,3 +257,41 @@ class ExperimentExplorer(Explorer):
 def experiment_explorer():
     """Explorer of the virtual radial experiment (P1 Figure 13)."""
     return ExperimentExplorer(_figures.p1_fig13)
+
+
+class SidewallExplorer(Explorer):
+    """The sidewall below its ring frequency (P2 section 2): pressure, aspect ratio, static load, E_s, t_s."""
+
+    def make_controls(self):
+        s = SIDEWALL_TABLE_1
+        return {
+            "pressure_bar": _slider(W.FloatSlider, "Inflation pressure [bar]", value=s.pressure / BAR, min=0.1,
+                                    max=3.5, step=0.05, readout_format=".2f"),
+            "aspect": _slider(W.FloatSlider, "Aspect ratio l_s / b", value=s.length / s.width, min=0.2, max=1.2,
+                              step=0.005, readout_format=".3f"),
+            "load": _slider(W.FloatSlider, "Static load F / (P b)", value=0.0, min=-0.95, max=1.0, step=0.05,
+                            readout_format=".2f"),
+            "modulus": _slider(W.FloatLogSlider, "Sidewall modulus E_s [N/m^2]", value=s.modulus, base=10, min=7,
+                               max=9, step=0.01),
+            "thickness_mm": _slider(W.FloatSlider, "Sidewall thickness t_s [mm]", value=s.thickness * 1e3, min=2.0,
+                                    max=15.0, step=0.5, readout_format=".1f"),
+        }
+
+    def figure_args(self):
+        v = self.values()
+        s = replace(SIDEWALL_TABLE_1, pressure=v["pressure_bar"] * BAR, length=v["aspect"] * SIDEWALL_TABLE_1.width,
+                    modulus=v["modulus"], thickness=v["thickness_mm"] / 1e3)
+        return s, {"load": v["load"]}
+
+    def status_text(self, s, kwargs):
+        from . import sidewall as sw
+
+        t = sw.angle_under_load(kwargs["load"] * s.pressure * s.width, s)
+        return (f"&theta; = {np.degrees(t):.1f}&deg;, K<sub>T</sub> = {sw.tension_stiffness(t, s).real:.3g}, "
+                f"K<sub>b</sub> = {sw.arc_bending_stiffness(t, s).real:.3g} N/m<sup>2</sup>, "
+                f"ring frequency {sw.ring_frequency(s, t):.0f} Hz")
+
+
+def sidewall_explorer():
+    """Explorer of the sidewall's dynamic stiffness below its ring frequency (P2 Figures 5, 7, 8)."""
+    return SidewallExplorer(_figures.sidewall_stiffness_spectrum)

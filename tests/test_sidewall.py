@@ -1,0 +1,163 @@
+"""The sidewall below its ring frequency, P2 section 2."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import sympy as sp
+from numpy.testing import assert_allclose
+from scipy.integrate import quad
+
+from tyrewave import BAR, derivations, sidewall as sw
+from tyrewave.parameters import SIDEWALL_FIG7, SIDEWALL_TABLE_1, Sidewall
+
+S = SIDEWALL_TABLE_1
+THETA = np.linspace(0.05, np.pi / 2, 200)
+
+
+def test_height_and_bulge_of_the_arc():
+    t = 0.7
+    R = sw.arc_radius(t, S)
+    assert_allclose(sw.height(t, S), 2 * R * np.sin(t))  # the chord
+    assert_allclose(sw.bulge(t, S), R * (1 - np.cos(t)))  # the sagitta
+    assert_allclose(R * 2 * t, S.length)  # inextensible
+
+
+def test_displacement_ratio_is_the_ratio_of_the_geometric_derivatives():
+    h = 1e-6
+    for t in (0.2, 0.6, 1.2):
+        dh = (sw.height(t + h, S) - sw.height(t - h, S)) / (2 * h)
+        db = (sw.bulge(t + h, S) - sw.bulge(t - h, S)) / (2 * h)
+        assert_allclose(sw.displacement_ratio(t), db / dh, rtol=1e-7)
+    assert_allclose(sw.displacement_ratio(1e-3), -3 / (4 * 1e-3), rtol=1e-4)  # small-angle limit
+
+
+def test_printed_equation_6_does_not_follow_from_3_to_5():
+    derived, printed = derivations.sidewall_displacement_ratio()
+    assert sp.simplify(derived - printed) != 0
+    assert not np.allclose(sw.displacement_ratio(THETA), sw.displacement_ratio_printed(THETA), rtol=0.1)
+    # but (8) is the small-angle form of the printed (6)
+    assert_allclose(sw.displacement_ratio_printed(0.05), sw.displacement_ratio_small_angle(0.05), rtol=1e-3)
+
+
+def test_equilibrium_angle_balances_the_pressure():
+    for s in (S, SIDEWALL_FIG7, replace(S, length=0.3)):
+        t0 = sw.equilibrium_angle(s)
+        assert_allclose(t0 / np.cos(t0), s.length / s.width, rtol=1e-12)
+        assert abs(sw.static_force(t0, s)) < 1e-9 * s.pressure * s.width
+
+
+def test_volume_is_stationary_at_the_equilibrium_angle():
+    t0 = sw.equilibrium_angle(S)
+    h = 1e-6
+    numeric = (sw.cavity_volume(t0 + h, S) - sw.cavity_volume(t0 - h, S)) / (2 * h)
+    assert abs(numeric) < 1e-8 * sw.cavity_volume(t0, S)
+    assert abs(sw.cavity_volume_slope(t0, S)) < 1e-12
+    assert np.all(sw.cavity_volume(t0, S) >= sw.cavity_volume(THETA, S) - 1e-15)  # the maximum
+    for t in (0.3, 0.9, 1.4):
+        num = (sw.cavity_volume(t + h, S) - sw.cavity_volume(t - h, S)) / (2 * h)
+        assert_allclose(sw.cavity_volume_slope(t, S), num, rtol=1e-6)
+
+
+def test_tension_stiffness_is_force_slope_over_height_slope():
+    h = 1e-6
+    for t in (0.3, 0.8, 1.3):
+        dF = (sw.static_force(t + h, S) - sw.static_force(t - h, S)) / (2 * h)
+        dw = (sw.height(t + h, S) - sw.height(t - h, S)) / (2 * h)
+        assert_allclose(sw.tension_stiffness(t, S).real, 0.5 * dF / dw, rtol=1e-6)
+    r = derivations.sidewall_tension_stiffness()
+    assert sp.simplify(r["derived"] - r["printed_17"]) == 0
+    assert sp.simplify(r["small_angle"] - r["printed_18"]) == 0
+
+
+def test_stiffness_minimum_is_p_pi_over_4_at_a_right_angle():
+    assert_allclose(sw.tension_stiffness(np.pi / 2, S).real, S.pressure * np.pi / 4)
+    K = sw.tension_stiffness(THETA, S).real
+    assert np.argmin(K) == THETA.size - 1 and np.all(np.diff(K) < 0)
+
+
+def test_small_angle_forms_hold_where_the_angle_is_small():
+    t = np.linspace(0.05, 0.6, 30)
+    rel = sw.tension_stiffness_small_angle(t, S) / sw.tension_stiffness(t, S).real - 1
+    assert np.all(np.abs(rel) < 0.15 * t**2)  # the first neglected term of (7) is O(theta^2) relative
+    rel_b = sw.arc_bending_stiffness_small_angle(t, S, coefficient=30.0) / sw.arc_bending_stiffness(t, S) - 1
+    assert np.all(np.abs(rel_b) < 0.2 * t**2)
+
+
+def test_cubic_aspect_law_is_the_small_angle_limit():
+    for ratio in (0.05, 0.1, 0.2):
+        s = replace(S, length=ratio * S.width)
+        t0 = sw.equilibrium_angle(s)
+        assert_allclose(sw.tension_stiffness(t0, s).real, sw.tension_stiffness_aspect(s), rtol=4 * ratio**2)
+
+
+def test_arc_bending_stiffness_against_the_strain_energy_integrated_numerically():
+    """P2 (22)-(25): w = (R / B) int M dM/dF d theta with M = F R (cos - cos theta_0)."""
+    lossless = replace(S, bending_loss_factor=0.0)
+    for t0 in (0.2, 0.6, 1.2):
+        R = sw.arc_radius(t0, S)
+        w = R / S.bending_stiffness * quad(lambda t: (R * (np.cos(t) - np.cos(t0))) ** 2, -t0, t0)[0]
+        assert_allclose(sw.arc_bending_stiffness(t0, lossless).real, 1 / w, rtol=1e-10)
+    r = derivations.sidewall_arc_bending()
+    assert sp.simplify(r["derived"] - r["printed_25"]) == 0
+    assert sp.simplify(r["series"] - 30 * sp.Symbol("B_s", positive=True)
+                       / (sp.Symbol("theta", positive=True) ** 2 * sp.Symbol("l_s", positive=True) ** 3)) == 0
+
+
+def test_angle_under_load():
+    t0 = sw.equilibrium_angle(S)
+    assert_allclose(sw.angle_under_load(0.0, S), t0)
+    t1 = sw.angle_under_load(-0.5 * S.pressure * S.width, S)
+    assert t1 > t0 and sw.tension_stiffness(t1, S).real < sw.tension_stiffness(t0, S).real  # load softens
+    assert_allclose(sw.static_force(t1, S), -0.5 * S.pressure * S.width)
+    assert sw.angle_under_load(2e3, S) < t0  # an outward (centrifugal) force stiffens
+    with pytest.raises(ValueError, match="largest compressive load"):
+        sw.angle_under_load(-1.01 * S.pressure * S.width, S)
+
+
+def test_dynamic_stiffness_forms_and_the_resonance():
+    w = 2 * np.pi * np.array([0.0, 50.0, 150.0])
+    K = sw.dynamic_stiffness(w, S)
+    t0 = sw.equilibrium_angle(S)
+    assert_allclose(K[0], sw.arc_bending_stiffness(t0, S) + sw.tension_stiffness(t0, S))
+    assert np.all(np.diff(K.real) < 0)  # a mass above a spring
+    assert np.all(K.imag >= 0)  # passive
+    m = sw.dynamic_mass(t0, S)
+    assert_allclose(K[2], K[0] - w[2] ** 2 * m)
+    paper = sw.dynamic_stiffness(w, S, form="paper")
+    assert_allclose(paper[0].real, 32 * S.bending_stiffness / (t0**2 * S.length**3)
+                    + sw.tension_stiffness_small_angle(t0, S))
+
+
+def test_stiffness_grows_with_pressure_and_falls_with_aspect_ratio():
+    t = [sw.tension_stiffness(sw.equilibrium_angle(replace(S, pressure=p)), replace(S, pressure=p)).real
+         for p in (0.5 * BAR, 1 * BAR, 2 * BAR)]
+    assert_allclose(np.array(t) / t[0], [1, 2, 4])  # proportional to P at fixed geometry
+    k = [sw.tension_stiffness(sw.equilibrium_angle(replace(S, width=b)), replace(S, width=b)).real
+         for b in (0.1, 0.15, 0.2)]
+    assert np.all(np.diff(k) > 0)
+
+
+def test_ring_frequency():
+    t0 = sw.equilibrium_angle(S)
+    assert_allclose(sw.ring_frequency(S), t0 / (np.pi * S.length) * np.sqrt(S.modulus / S.density))
+
+
+@pytest.mark.parametrize("theta", [0.0, -0.1, np.pi / 2 + 0.01, np.nan])
+def test_angles_outside_the_range(theta):
+    with pytest.raises(ValueError, match="theta must lie"):
+        sw.tension_stiffness(theta, S)
+
+
+@pytest.mark.parametrize("field, value", [("length", 0.0), ("length", -0.1), ("pressure", -1.0),
+                                          ("width", 0.0), ("thickness", -1e-3), ("density", np.nan)])
+def test_invalid_sidewall(field, value):
+    with pytest.raises(ValueError, match=field):
+        replace(S, **{field: value})
+
+
+def test_sidewall_fields():
+    s = Sidewall(length=0.1, width=0.16, pressure=0.0, bending_stiffness=17.0, modulus=6.7e7, density=1.6e3,
+                 thickness=7e-3)
+    assert_allclose(s.mass_per_area, 11.2)
+    assert_allclose(s.modal_mass, 0.56)
