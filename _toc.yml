@@ -13,6 +13,7 @@ parts:
   - caption: "Paper 2: radial force transmission to the hub"
     chapters:
       - file: book/sidewall_static
+      - file: book/sidewall_dynamic
   - caption: Exercises
     chapters:
       - file: exercises/regimes
@@ -22,6 +23,7 @@ parts:
       - file: exercises/crossbelt
       - file: exercises/measurement
       - file: exercises/sidewall_static
+      - file: exercises/sidewall_dynamic
   - caption: Appendices
     chapters:
       - file: book/nomenclature

@@ -161,3 +161,106 @@ def test_sidewall_fields():
                  thickness=7e-3)
     assert_allclose(s.mass_per_area, 11.2)
     assert_allclose(s.modal_mass, 0.56)
+
+
+# ---------------------------------------------------------------- above the ring frequency (P2 section 3)
+from tyrewave.conventions import complex_modulus  # noqa: E402
+
+W = 2 * np.pi * np.array([20.0, 300.0, 1000.0, 3000.0])
+
+
+def test_out_of_plane_roots_solve_equation_39():
+    k = sw.out_of_plane_wavenumbers(W, S)
+    t0 = sw.equilibrium_angle(S)
+    B = complex_modulus(S.bending_stiffness, S.bending_loss_factor)
+    chi = sw.sidewall_tension(t0, S) / B
+    kb4 = W[:, None] ** 2 * S.mass_per_area / B
+    assert np.max(np.abs(k**4 + chi * k**2 - kb4) / np.abs(kb4 + np.abs(chi * k**2))) < 1e-10
+    assert np.all(k.imag <= 0)
+
+
+def test_equation_50_corrected_is_the_exact_strip():
+    KQ, KQT = sw.out_of_plane_stiffness(W, S)
+    k = sw.out_of_plane_wavenumbers(W, S)
+    k1, ke = k[:, 0], 1j * k[:, 1]
+    B = complex_modulus(S.bending_stiffness, S.bending_loss_factor)
+    chi = sw.sidewall_tension(sw.equilibrium_angle(S), S) / B
+    a = np.exp(-2j * k1 * S.length)
+    corrected = B * k1 * ke * (1j * ke * (1 + a) * (k1**2 + chi) / ((ke**2 + k1**2) * (1 - a))
+                               - k1 * (ke**2 - chi) / (ke**2 + k1**2))
+    assert_allclose(KQ, corrected, rtol=1e-4)
+    printed, printed_T = sw.out_of_plane_stiffness(W, S, form="paper")
+    assert np.max(np.abs(printed / KQ - 1)) > 0.2  # the printed (50)
+    assert_allclose(printed_T[1:], KQT[1:], rtol=2e-3)  # (53) holds once the far evanescent wave has died
+
+
+def test_string_and_static_limits_of_the_strip():
+    t0 = sw.equilibrium_angle(S)
+    N = sw.sidewall_tension(t0, S)
+    KQ, KQT = sw.out_of_plane_stiffness(2 * np.pi * 0.5, S)
+    assert_allclose(KQ.real, N / S.length, rtol=1e-3)
+    assert_allclose(KQT.real, -N / S.length, rtol=1e-3)
+    soft = replace(S, bending_stiffness=1e-6)
+    w = 2 * np.pi * np.array([100.0, 400.0])
+    assert_allclose(sw.out_of_plane_stiffness(w, soft)[0], sw.out_of_plane_limits(w, soft)[0], rtol=1e-2)
+
+def test_bending_limit_of_the_strip_is_half_of_equation_55():
+    """A pinned beam end driven by a displacement: K = (i B k^3 / 2)(1 + i) when semi-infinite; (55) lacks the 1/2."""
+    stiff = replace(S, pressure=1.0)  # bending only
+    w = 2 * np.pi * np.array([3000.0, 6000.0])
+    KQ, KQT = sw.out_of_plane_stiffness(w, stiff)
+    assert_allclose(KQ, 0.5 * sw.out_of_plane_limits(w, stiff)[1], rtol=1e-5)
+    B = S.bending_stiffness * (1 + 1j * S.bending_loss_factor)
+    kb = (w**2 * S.mass_per_area / B) ** 0.25
+    a = np.exp(-2j * kb * S.length)
+    printed_T = -1j * w**2 * S.mass_per_area / kb * 2 * np.exp(-1j * kb * S.length) / (1 - a)
+    assert_allclose(KQT, 0.5 * printed_T, rtol=1e-5)
+
+
+def test_longitudinal_rod_limits_and_reciprocity():
+    KN, KNT = sw.longitudinal_stiffness(2 * np.pi * 0.1, replace(S, bending_loss_factor=0.0))
+    assert_allclose(KN.real, S.modulus * S.thickness / S.length, rtol=1e-4)
+    assert_allclose(KNT.real, -S.modulus * S.thickness / S.length, rtol=1e-4)
+    lossless = replace(S, bending_loss_factor=0.0, tension_loss_factor=0.0)
+    kL = sw.longitudinal_wavenumber(W, lossless)
+    KN, KNT = sw.longitudinal_stiffness(W, lossless)
+    # blocked rod: K = E t k cot(k l), K_T = -E t k / sin(k l); |K_T|^2 - |K|^2 = (E t k)^2 (reciprocal, lossless)
+    Etk = S.modulus * S.thickness * kL.real
+    assert_allclose(KN.real, Etk / np.tan(kL.real * S.length), rtol=1e-9)
+    assert_allclose(KNT.real, -Etk / np.sin(kL.real * S.length), rtol=1e-9)
+
+
+def test_the_input_stiffness_of_the_damped_strip_is_passive():
+    """-Im(K) / omega is the drive point's resistance to velocity; it must not feed power in:
+    with exp(+i omega t), F = K w and v = i omega w, the power is Re(F conj(v)) / 2 = omega Im(K) |w|^2 / 2 >= 0."""
+    KQ, _ = sw.out_of_plane_stiffness(W, S)
+    KN, _ = sw.longitudinal_stiffness(W, S)
+    assert np.all(KQ.imag >= 0) and np.all(KN.imag >= 0)
+
+
+def test_oblique_longitudinal_wave_becomes_a_mass():
+    """Above k_L the in-plane wave across the sidewall is evanescent: K_N -> -omega^2 mu_s / k_x (P2 (62))."""
+    w = 2 * np.pi * 2000.0
+    kx = 3 * sw.longitudinal_wavenumber(w, S).real
+    KN, KNT = sw.longitudinal_stiffness(w, replace(S, bending_loss_factor=0.0), kx=kx)
+    ke = np.sqrt(kx**2 - sw.longitudinal_wavenumber(w, replace(S, bending_loss_factor=0.0)).real ** 2)
+    assert_allclose(KN, -w**2 * S.mass_per_area / ke, rtol=1e-6)
+    assert abs(KNT) < 1e-3 * abs(KN)  # the evanescent wave does not reach the hub
+
+
+def test_straight_stiffness_combines_the_two_paths():
+    t0 = sw.equilibrium_angle(S)
+    Kin, Ktr = sw.straight_stiffness(W, S)
+    KN, KNT = sw.longitudinal_stiffness(W, S)
+    KQ, KQT = sw.out_of_plane_stiffness(W, S)
+    assert_allclose(Kin, KQ * np.sin(t0) ** 2 + KN * np.cos(t0) ** 2)
+    assert_allclose(Ktr, -KQT * np.sin(t0) ** 2 + KNT * np.cos(t0) ** 2)
+
+
+def test_regime_frequency_is_where_tension_and_bending_wavenumbers_meet():
+    f = sw.regime_frequency(S)
+    t0 = sw.equilibrium_angle(S)
+    w = 2 * np.pi * f
+    kt = w * np.sqrt(S.mass_per_area / sw.sidewall_tension(t0, S))
+    kb = (w**2 * S.mass_per_area / S.bending_stiffness) ** 0.25
+    assert_allclose(kt, kb)

@@ -62,6 +62,7 @@ def test_sidewall_explorer_load_moves_the_angle():
     from tyrewave.parameters import SIDEWALL_TABLE_1
 
     ex = widgets.sidewall_explorer()
+    ex.controls["belt_wave_speed"].value = 150.0
     ex.controls["load"].value = -0.5
     s = SIDEWALL_TABLE_1
     t = sw.angle_under_load(-0.5 * s.pressure * s.width, s)
@@ -69,3 +70,6 @@ def test_sidewall_explorer_load_moves_the_angle():
     below = ex.f <= sw.ring_frequency(s, t)
     assert_allclose(ex.lines[0].get_ydata()[below], K[below])
     assert f"{np.degrees(t):.1f}" in ex.status.value
+    w = 2 * np.pi * ex.f
+    _, K_tr = sw.straight_stiffness(w, s, theta=t, kx=w / 150.0, bending=False)
+    assert_allclose(ex.lines[1].get_ydata()[~below], np.abs(K_tr)[~below])

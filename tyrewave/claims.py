@@ -25,7 +25,9 @@ phase"), transducers 0.3 and 0.45 m from the pad, 40 averages, a noise floor of
 1 %, seed 0.
 
 A statement about a frequency band is evaluated at the band's geometric
-centre. Inequalities ("dominates below 100 Hz") are checked as inequalities.
+centre, or, where the curve has resonances in the band (the sidewall above its
+ring frequency), on its geometric mean over the band. Inequalities ("dominates
+below 100 Hz") are checked as inequalities.
 """
 
 from dataclasses import dataclass, replace
@@ -597,6 +599,90 @@ CLAIMS = CLAIMS + (
         "b = 0.15 m. The preset's B_s = 17 N m lowers the exponent further, to 1.8.",
     ),
 )
+
+
+def _straight(s, f, *, transfer=False, c_x=100.0):
+    w = _hz(f)
+    K_in, K_tr = _sidewall.straight_stiffness(w, s, kx=w / c_x, bending=False)
+    return complex(K_tr if transfer else K_in)
+
+
+_E_150 = 3.0e7  # the E_s P2 section 3 uses for its regime-change estimate
+
+
+CLAIMS = CLAIMS + (
+    Claim(
+        "P2-3-regime-1300", "sidewall_dynamic", "P2 section 3.2, eq. (56)",
+        "For E_s = 3e7 N/m^2 and 2 bar the change from tension to bending across the sidewall is at 1300 Hz.",
+        1300.0, "Hz", "about", ABOUT,
+        lambda: float(_sidewall.regime_frequency(replace(
+            SIDEWALL_TABLE_1, modulus=_E_150,
+            bending_stiffness=_E_150 * SIDEWALL_TABLE_1.thickness**3 / 12))),
+        "(56) with B_s = E_s t_s^3 / 12 = 0.86 N m (E_s = 3e7, t_s = 7 mm), N_y = P l_s / (2 theta_0)",
+        "The paper does not say which B_s it took; with the thin-plate value of its E_s and t_s the change is at "
+        "960 Hz, and 1300 Hz needs B_s mu_s = 5.2 N kg/m^3 (B_s = 0.46 N m at t_s = 7 mm). With P1's B_s = 17 N m "
+        "it is at 215 Hz, where bending would not be negligible at all.",
+    ),
+    Claim(
+        "P2-3-tension-speed-50", "sidewall_dynamic", "P2 section 3, after eq. (59)",
+        "The tension wave speed c_T = sqrt(P l_s / (2 theta_0 mu_s)) is about 50 m/s.",
+        50.0, "m/s", "about", ABOUT,
+        lambda: float(np.sqrt(_sidewall.sidewall_tension(_sidewall.equilibrium_angle(SIDEWALL_TABLE_1),
+                                                         SIDEWALL_TABLE_1) / SIDEWALL_TABLE_1.mass_per_area)),
+        "sqrt(N_y / (rho_s t_s)), P1 Table 1 sidewall, t_s = 7 mm",
+    ),
+    Claim(
+        "P2-3-longitudinal-speed-150", "sidewall_dynamic", "P2 section 3, before eq. (61)",
+        "The longitudinal wave speed in the sidewall is about 150 m/s.",
+        150.0, "m/s", "about", ABOUT,
+        lambda: float(np.sqrt(SIDEWALL_TABLE_1.modulus / SIDEWALL_TABLE_1.density)),
+        "sqrt(E_s / rho_s) with the preset's E_s = 6.7e7 N/m^2",
+        "With the E_s = 3e7 N/m^2 of the same section it is 137 m/s; P2 uses both moduli.",
+    ),
+    Claim(
+        "P2-3-longitudinal-order-of-magnitude", "sidewall_dynamic", "P2 section 3, Figure 12",
+        "Above the ring frequency (at 500 Hz) the longitudinal component of the transfer stiffness is about an "
+        "order of magnitude greater than the pressure (tension) component.",
+        10.0, "-", "order_of", ORDER_OF,
+        lambda: float(np.exp(np.mean(np.log(np.abs(_figure_ratio()))))),
+        "geometric mean over 500 Hz - 2 kHz of |K_NT cos^2| / |K_QT sin^2|, k_x = 0 (P2 (58))",
+    ),
+    Claim(
+        "P2-3-mass-loading", "sidewall_dynamic", "P2 section 3, eq. (62)",
+        "Under a belt wave faster than the sidewall's longitudinal wave, the evanescent longitudinal wave gives a "
+        "mass loading of approximately mu_s / k_x.",
+        1.0, "-", "about", ABOUT,
+        lambda: float(np.real(_sidewall.longitudinal_stiffness(_hz(2000.0), SIDEWALL_TABLE_1, kx=_hz(2000.0) / 100.0)[0])
+                      / (-_hz(2000.0) ** 2 * SIDEWALL_TABLE_1.mass_per_area / (_hz(2000.0) / 100.0))),
+        "Re K_N / (-omega^2 mu_s / k_x) at 2 kHz, belt wave 100 m/s",
+    ),
+    Claim(
+        "P2-3-input-pressure-independent", "sidewall_dynamic", "P2 section 3, Figure 7",
+        "Above the ring frequency the input dynamic stiffness is independent of pressure.",
+        0.1, "-", "at_most", 0.0,
+        lambda: float(abs(np.mean([np.log(abs(_straight(replace(SIDEWALL_FIG7, pressure=2 * BAR), f))
+                                          / abs(_straight(replace(SIDEWALL_FIG7, pressure=1 * BAR), f)))
+                                   for f in np.geomspace(600.0, 3000.0, 40)]) / np.log(2))),
+        "|d ln |K_s| / d ln P| between 1 and 2 bar, geometric mean over 600 Hz - 3 kHz, belt wave 100 m/s; "
+        "'independent' taken as at most 0.1",
+    ),
+    Claim(
+        "P2-3-broad-belt-transmits-less", "sidewall_dynamic", "P2 section 3, Figure 15",
+        "Above the ring frequency the broad belt (b = 0.2 m) transmits less force than the narrow one (b = 0.1 m).",
+        1.0, "-", "greater", 0.0,
+        lambda: float(np.exp(np.mean(np.log([abs(_straight(replace(SIDEWALL_TABLE_1, length=0.08, width=0.1), f, transfer=True))
+                                             / abs(_straight(replace(SIDEWALL_TABLE_1, length=0.08, width=0.2), f, transfer=True))
+                                             for f in np.geomspace(600.0, 3000.0, 40)])))),
+        "geometric mean over 600 Hz - 3 kHz of |K_T(b = 0.1)| / |K_T(b = 0.2)|, l_s = 0.08 m, belt wave 100 m/s",
+    ),
+)
+
+
+def _figure_ratio():
+    from .figures import p2_fig12
+
+    spec = p2_fig12(f=np.geomspace(500.0, 2000.0, 200))
+    return spec.curves[0].y / spec.curves[1].y
 
 
 def ledger(chapter=None):

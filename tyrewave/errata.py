@@ -148,4 +148,32 @@ ERRATA = (
         "cos 2 theta do not reach that order. The package uses (25) itself.",
         "tests/test_sidewall.py::test_arc_bending_stiffness_against_the_strain_energy_integrated_numerically",
     ),
+    Erratum(
+        "P2-eq50-sign", "P2 section 3.2, eqs. (48), (50)",
+        r"K_Q = B_sk_1k_e\left\{\frac{ik_e(1 + \alpha)(k_1^2 + \chi_y)}{(k_e^2 + k_1^2)(1 - \alpha)} - \frac{k_1(k_e^2 + \chi)}{k_e^2 + k_1^2}\right\}",
+        r"K_Q = B_sk_1k_e\left\{\frac{ik_e(1 + \alpha)(k_1^2 + \chi_y)}{(k_e^2 + k_1^2)(1 - \alpha)} - \frac{k_1(k_e^2 - \chi_y)}{k_e^2 + k_1^2}\right\}, \quad k_e^2 - \chi_y = k_1^2",
+        "Carrying (45)-(47) through (48)-(49) gives k_e^2 - chi_y in the second term (and F = -(Q + N dw/dy), "
+        "the sign of P1 (27); (48) drops it). The corrected (50) equals the pinned strip solved exactly with "
+        "all four waves to 1e-4 from k_e l_s = 3; the printed one is 12 % off at 300 Hz and 28 % at 1 kHz "
+        "for the P1 Table 1 sidewall. (53) is right.",
+        "tests/test_sidewall.py::test_equation_50_corrected_is_the_exact_strip",
+    ),
+    Erratum(
+        "P2-eq61-symbol", "P2 section 3, eqs. (61)-(63)",
+        r"k'_L = -ik_e = -i(k_x^2 - k_t^2)^{1/2}, \qquad \dots\ \frac{\omega_2\mu_s}{k_e}\ \dots",
+        r"k'_L = -ik_e = -i(k_x^2 - k_L^2)^{1/2}, \qquad \dots\ \frac{\omega^2\mu_s}{k_e}\ \dots",
+        "The evanescent in-plane wave is that of the longitudinal wavenumber k_L (P2 (59) with k = k_L), and "
+        "(62)'s omega_2 is omega^2. (62) and (63) are (57) and (58) with k' = -i k_e; the package evaluates "
+        "(34)-(35) with the normal wavenumbers of (59) throughout.",
+        "tests/test_sidewall.py::test_oblique_longitudinal_wave_becomes_a_mass",
+    ),
+    Erratum(
+        "P2-eq55-half", "P2 section 3.2, eq. (55)",
+        r"K_Q = \frac{i\omega^2\mu_s}{k_b}\left(\frac{1 + \alpha}{1 - \alpha} + i\right), \quad K_{QT} = \frac{-i\omega^2\mu_s}{k_b}\,\frac{2\alpha^{1/2}}{1 - \alpha}",
+        r"K_Q = \frac{i\omega^2\mu_s}{2k_b}\left(\frac{1 + \alpha}{1 - \alpha} + i\right), \quad K_{QT} = \frac{-i\omega^2\mu_s}{2k_b}\,\frac{2\alpha^{1/2}}{1 - \alpha}",
+        "With bending alone, k_1 = k_e = k_b and the corrected (50) and (53) carry a factor k_1^2 / (k_e^2 + k_1^2) "
+        "= 1/2. A semi-infinite pinned beam end driven by a displacement has K = (i B_s k_b^3 / 2)(1 + i), not "
+        "i B_s k_b^3 (1 + i). The exact strip agrees with the halved form to 1e-5.",
+        "tests/test_sidewall.py::test_bending_limit_of_the_strip_is_half_of_equation_55",
+    ),
 )

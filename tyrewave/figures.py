@@ -22,7 +22,8 @@ from .parameters import TABLE_1
 __all__ = [
     "Curve", "FigureSpec", "FIGURES", "figure", "render", "write_csv",
     "p1_fig3", "p1_fig4", "p1_fig6", "p1_fig8", "p1_fig9", "p1_fig10", "p1_fig11", "p1_fig13", "p1_fig15",
-    "p2_fig4", "p2_fig5", "p2_fig7", "p2_fig8", "sidewall_arcs", "sidewall_stiffness_spectrum", "frequency_axis",
+    "p2_fig4", "p2_fig5", "p2_fig7", "p2_fig8", "p2_fig11", "p2_fig12", "p2_fig14", "p2_fig15", "sidewall_arcs",
+    "sidewall_stiffness_spectrum", "frequency_axis", "BELT_WAVE_SPEED",
 ]
 
 #: Line styles of the papers' captions: solid, long dash, short dash, dash-dot, dotted.
@@ -267,56 +268,151 @@ def p2_fig5(sidewall=SIDEWALL_TABLE_1, n=300):
                       ylim=(-1.5, 12.0))
 
 
-def _below_ring(f, sidewall):
-    K = _sidewall.dynamic_stiffness(2 * np.pi * f, sidewall)
-    return np.where(f <= _sidewall.ring_frequency(sidewall), np.abs(K), np.nan)
+#: The belt wave speed of P2 Figures 14 and 15, used for the oblique waves above the ring frequency [m/s].
+BELT_WAVE_SPEED = 100.0
+
+
+def _sidewall_spectrum(f, sidewall, *, belt_wave_speed=BELT_WAVE_SPEED, transfer=False):
+    """|K_s| below the ring frequency (27), and above it the straightened sidewall (34)-(35), (57)-(58).
+
+    Above the ring frequency the out-of-plane part is the tension limit (54), as in
+    P2 (57): the paper's choice; the belt carries a wave of speed ``belt_wave_speed``
+    (k_x = omega / c_x, P2 (59)-(62)).
+    """
+    w = 2 * np.pi * f
+    f_r = _sidewall.ring_frequency(sidewall)
+    above = f > f_r
+    out = np.full(f.shape, np.nan)
+    if not transfer:
+        out[~above] = np.abs(_sidewall.dynamic_stiffness(w[~above], sidewall))
+    if np.any(above):
+        kx = w[above] / belt_wave_speed
+        K_in, K_tr = _sidewall.straight_stiffness(w[above], sidewall, kx=kx, bending=False)
+        out[above] = np.abs(K_tr if transfer else K_in)
+    return out
 
 
 def p2_fig7(sidewall=SIDEWALL_FIG7, f=None, *, pressures_bar=(2.0, 1.0, 0.5, 0.25)):
-    """P2 Figure 7, below the ring frequency: |K_s| of (27) for several pressures (b = 0.2 m, l_s = 0.08 m).
+    """P2 Figure 7: |K_s| for several pressures (b = 0.2 m, l_s = 0.08 m).
 
-    Each curve ends at its ring frequency (28); the straightened sidewall above it is P2 section 3.
+    Below the ring frequency (28), (27) with the exact geometry; above it the
+    straightened sidewall of P2 section 3 under a belt wave of 100 m/s (the mass
+    loading of (62) that P2 says shows in Figures 7, 8 and 14).
     """
-    f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
+    f = frequency_axis(10.0, 5000.0, 400) if f is None else np.asarray(f, dtype=float)
     styles = (DOTTED, DASH_DOT, SOLID, DASHED)
     curves = tuple(
-        Curve(f"{p:g} bar", "N/m^2", _below_ring(f, replace(sidewall, pressure=p * BAR)), _style(ls))
+        Curve(f"{p:g} bar", "N/m^2", _sidewall_spectrum(f, replace(sidewall, pressure=p * BAR)), _style(ls))
         for p, ls in zip(pressures_bar, styles)
     )
-    return FigureSpec("P2-7", "Input sidewall dynamic stiffness against pressure (below the ring frequency)",
+    return FigureSpec("P2-7", "Input sidewall dynamic stiffness against pressure",
                       "frequency_Hz", f, curves, "Frequency [Hz]", "|K_s| [N/m$^2$]", ylim=(1e4, 1e8))
 
 
 def p2_fig8(sidewall=SIDEWALL_FIG7, f=None, *, widths=(0.2, 0.15, 0.1)):
-    """P2 Figure 8, below the ring frequency: |K_s| for several belt widths at 2 bar, l_s = 0.08 m."""
-    f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
+    """P2 Figure 8: |K_s| for several belt widths at 2 bar, l_s = 0.08 m (as :func:`p2_fig7`)."""
+    f = frequency_axis(10.0, 5000.0, 400) if f is None else np.asarray(f, dtype=float)
     styles = (DASHED, SOLID, DOTTED)
     curves = tuple(
-        Curve(f"l_s = {sidewall.length:g} m, b = {b:g} m", "N/m^2", _below_ring(f, replace(sidewall, width=b)),
+        Curve(f"l_s = {sidewall.length:g} m, b = {b:g} m", "N/m^2", _sidewall_spectrum(f, replace(sidewall, width=b)),
               _style(ls))
         for b, ls in zip(widths, styles)
     )
-    return FigureSpec("P2-8", "Input sidewall dynamic stiffness against aspect ratio (below the ring frequency)",
+    return FigureSpec("P2-8", "Input sidewall dynamic stiffness against aspect ratio",
                       "frequency_Hz", f, curves, "Frequency [Hz]", "|K_s| [N/m$^2$]", ylim=(1e4, 1e8))
 
 
-def sidewall_stiffness_spectrum(sidewall=SIDEWALL_TABLE_1, f=None, *, load=0.0):
-    """|K_s| below the ring frequency at the angle a static load sets, exact and as P2 (27) prints it.
+def p2_fig11(sidewall=SIDEWALL_TABLE_1, f=None):
+    """P2 Figure 11: sidewall wavenumbers in bending and tension, (39)-(42), with the two limits."""
+    f = frequency_axis(10.0, 1.0e4, 400) if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    k = _sidewall.out_of_plane_wavenumbers(w, replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0))
+    t0 = _sidewall.equilibrium_angle(sidewall)
+    kt = w * np.sqrt(sidewall.mass_per_area / _sidewall.sidewall_tension(t0, sidewall))
+    kb = (w**2 * sidewall.mass_per_area / sidewall.bending_stiffness) ** 0.25
+    curves = (
+        Curve("k_1, travelling (real)", "rad/m", np.abs(k[:, 0].real), _style(SOLID)),
+        Curve("k_e = |k_2|, evanescent", "rad/m", np.abs(k[:, 1].imag), _style(DASHED)),
+        Curve("tension k_t (41a)", "rad/m", kt, _style(DOTTED, "0.5")),
+        Curve("bending k_b (42a)", "rad/m", kb, _style(DASH_DOT, "0.5")),
+    )
+    return FigureSpec("P2-11", "Sidewall wavenumbers due to bending and tension", "frequency_Hz", f, curves,
+                      "Frequency [Hz]", "Wavenumber [rad/m]", ylim=(0.1, 1000.0))
+
+
+def p2_fig12(sidewall=SIDEWALL_TABLE_1, f=None, *, kx=0.0):
+    """P2 Figure 12: transfer stiffness above the ring frequency, longitudinal and tension contributions (58).
+
+    P = 2 bar, l_s = 0.1 m, b = 0.16 m, E_s = 6.7e7 N/m^2, t_s = 7 mm, uniform loading (k_x = 0).
+    """
+    f = frequency_axis(100.0, 1.0e4, 400) if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    t0 = _sidewall.equilibrium_angle(sidewall)
+    _, KNT = _sidewall.longitudinal_stiffness(w, sidewall, kx=kx)
+    N = _sidewall.sidewall_tension(t0, sidewall)
+    _, KQT = _sidewall._line_stiffness(w, sidewall.mass_per_area, w * np.sqrt(sidewall.mass_per_area / N) + 0j,
+                                       sidewall.length)
+    above = f > _sidewall.ring_frequency(sidewall)
+    curves = (
+        Curve("longitudinal contribution", "N/m^2", np.where(above, np.abs(KNT * np.cos(t0) ** 2), np.nan),
+              _style(SOLID)),
+        Curve("tension contribution", "N/m^2", np.where(above, np.abs(KQT * np.sin(t0) ** 2), np.nan),
+              _style(DASHED)),
+    )
+    return FigureSpec("P2-12", "Transfer dynamic stiffness above the ring frequency, k_x = 0", "frequency_Hz", f,
+                      curves, "Frequency [Hz]", "|K_T| [N/m$^2$]", ylim=(1e4, 1e9))
+
+
+def p2_fig14(sidewall=None, f=None, *, belt_wave_speed=BELT_WAVE_SPEED):
+    """P2 Figure 14: |input| and |transfer| stiffness, l_s = 0.08 m, b = 0.16 m, 2 bar, belt wave 100 m/s."""
+    sidewall = replace(SIDEWALL_TABLE_1, length=0.08) if sidewall is None else sidewall
+    f = frequency_axis(10.0, 5000.0, 400) if f is None else np.asarray(f, dtype=float)
+    curves = (
+        Curve("transfer", "N/m^2", _sidewall_spectrum(f, sidewall, belt_wave_speed=belt_wave_speed, transfer=True),
+              _style(SOLID)),
+        Curve("input", "N/m^2", _sidewall_spectrum(f, sidewall, belt_wave_speed=belt_wave_speed), _style(DOTTED)),
+    )
+    return FigureSpec("P2-14", "Input and transfer dynamic stiffness of the sidewall", "frequency_Hz", f, curves,
+                      "Frequency [Hz]", "|K| [N/m$^2$]", ylim=(1e4, 1e9))
+
+
+def p2_fig15(sidewall=None, f=None, *, belt_wave_speed=BELT_WAVE_SPEED, widths=(0.2, 0.1)):
+    """P2 Figure 15: |transfer| stiffness for two belt widths, l_s = 0.08 m, 2 bar, belt wave 100 m/s."""
+    sidewall = replace(SIDEWALL_TABLE_1, length=0.08) if sidewall is None else sidewall
+    f = frequency_axis(10.0, 5000.0, 400) if f is None else np.asarray(f, dtype=float)
+    curves = tuple(
+        Curve(f"b = {b:g} m", "N/m^2", _sidewall_spectrum(f, replace(sidewall, width=b),
+                                                         belt_wave_speed=belt_wave_speed, transfer=True), _style(ls))
+        for b, ls in zip(widths, (SOLID, DOTTED))
+    )
+    return FigureSpec("P2-15", "Transfer dynamic stiffness against aspect ratio", "frequency_Hz", f, curves,
+                      "Frequency [Hz]", "|K_T| [N/m$^2$]", ylim=(1e4, 1e9))
+
+
+def sidewall_stiffness_spectrum(sidewall=SIDEWALL_TABLE_1, f=None, *, load=0.0, belt_wave_speed=BELT_WAVE_SPEED):
+    """Input and transfer stiffness of one sidewall across its ring frequency, at the angle a load sets.
 
     ``load`` is the static force per length as a fraction of P b (P2 (19)); 0 is
-    the unloaded tyre. Both curves end at the ring frequency (28).
+    the unloaded tyre. Below the ring frequency (28): (27) with the exact geometry,
+    and as printed; above it: the straightened sidewall (34)-(35) in the tension
+    limit under a belt wave of speed ``belt_wave_speed`` (P2 (57)-(62)).
     """
-    f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
+    f = frequency_axis(10.0, 5000.0, 300) if f is None else np.asarray(f, dtype=float)
     t = _sidewall.angle_under_load(load * sidewall.pressure * sidewall.width, sidewall) if sidewall.pressure > 0 \
         else _sidewall.equilibrium_angle(sidewall)
+    w = 2 * np.pi * f
     below = f <= _sidewall.ring_frequency(sidewall, t)
-    curves = tuple(
-        Curve(label, "N/m^2", np.where(below, np.abs(_sidewall.dynamic_stiffness(2 * np.pi * f, sidewall, theta=t,
-                                                                                 form=form)), np.nan), _style(ls))
-        for label, form, ls in (("|K_s|, exact geometry", "exact", SOLID), ("|K_s|, P2 (27)", "paper", DASHED))
+    K_in, K_tr = _sidewall.straight_stiffness(w, sidewall, theta=t, kx=w / belt_wave_speed, bending=False)
+    exact = np.abs(_sidewall.dynamic_stiffness(w, sidewall, theta=t))
+    paper = np.abs(_sidewall.dynamic_stiffness(w, sidewall, theta=t, form="paper"))
+    curves = (
+        Curve("input |K_s|", "N/m^2", np.where(below, exact, np.abs(K_in)), _style(SOLID)),
+        Curve("transfer |K_T| (above the ring frequency)", "N/m^2", np.where(below, np.nan, np.abs(K_tr)),
+              _style(DOTTED, "0.4")),
+        Curve("input, P2 (27) as printed (below)", "N/m^2", np.where(below, paper, np.nan), _style(DASHED)),
     )
-    return FigureSpec("sidewall-K", "Input dynamic stiffness of one sidewall below its ring frequency",
-                      "frequency_Hz", f, curves, "Frequency [Hz]", "|K_s| [N/m$^2$]", ylim=(1e4, 1e8))
+    return FigureSpec("sidewall-K", "Input and transfer dynamic stiffness of one sidewall", "frequency_Hz", f,
+                      curves, "Frequency [Hz]", "|K| [N/m$^2$]", ylim=(1e4, 1e9))
 
 
 def sidewall_arcs(sidewall=SIDEWALL_TABLE_1, angles=None):
@@ -401,7 +497,8 @@ def p1_fig3(belt=TABLE_1, n=241):
 #: Figure id -> function, for the command line and the book.
 FIGURES = {"P1-3": p1_fig3, "P1-4": p1_fig4, "P1-6": p1_fig6, "P1-8": p1_fig8, "P1-9": p1_fig9,
            "P1-10": p1_fig10, "P1-11": p1_fig11, "P1-13": p1_fig13, "P1-15": p1_fig15,
-           "P2-4": p2_fig4, "P2-5": p2_fig5, "P2-7": p2_fig7, "P2-8": p2_fig8}
+           "P2-4": p2_fig4, "P2-5": p2_fig5, "P2-7": p2_fig7, "P2-8": p2_fig8, "P2-11": p2_fig11,
+           "P2-12": p2_fig12, "P2-14": p2_fig14, "P2-15": p2_fig15}
 
 
 def figure(fig_id, **kwargs):

@@ -241,3 +241,188 @@ def ring_frequency(sidewall, theta=None):
     """
     t = equilibrium_angle(sidewall) if theta is None else float(_angle(theta))
     return np.sqrt(sidewall.modulus / sidewall.density) / (2 * np.pi * arc_radius(t, sidewall))
+
+
+# ------------------------------------------------------------------ above the ring frequency: P2 section 3
+def _theta0(sidewall, theta):
+    return equilibrium_angle(sidewall) if theta is None else float(_angle(theta))
+
+
+def _normal_wavenumber(k, kx):
+    """k' = sqrt(k^2 - k_x^2), P2 (59)-(61): the wavenumber across the sidewall of an oblique wave.
+
+    The outgoing root (Im k' <= 0): where k_x > k the wave is evanescent, k' = -i sqrt(k_x^2 - k^2).
+    """
+    from .conventions import outgoing_root
+
+    return outgoing_root(np.sqrt(np.asarray(k, dtype=complex) ** 2 - kx**2))
+
+
+def _line_stiffness(omega, mu, k, length):
+    """Input and transfer stiffness of a strip of length l, fixed at the far end, for one wave type.
+
+    ``K = i omega^2 mu / k (1 + alpha) / (1 - alpha)`` and
+    ``K_T = -i omega^2 mu / k 2 alpha^(1/2) / (1 - alpha)`` with ``alpha = exp(-2 i k l)``,
+    P2 (36) and (54) as stiffnesses (i omega times the impedances); k may be complex.
+    """
+    a = np.exp(-2j * k * length)
+    Z = 1j * omega**2 * mu / k
+    return Z * (1 + a) / (1 - a), -Z * 2 * np.exp(-1j * k * length) / (1 - a)
+
+
+def longitudinal_wavenumber(omega, sidewall):
+    """k_L = omega sqrt(rho_s / E_s) [rad/m], P2 (36); E_s complex with the sidewall's loss factor."""
+    w = _validate.frequency(omega)
+    from .conventions import outgoing_root
+
+    E = complex_modulus(sidewall.modulus, sidewall.bending_loss_factor)
+    return outgoing_root(w * np.sqrt(sidewall.density / E))
+
+
+def longitudinal_stiffness(omega, sidewall, *, theta=None, kx=0.0):
+    """In-plane input and transfer stiffness K_N, K_NT of the straightened sidewall, P2 (36) [N/m^2].
+
+    The rod of length l_s and thickness t_s fixed at the hub; ``kx`` is the belt
+    wavenumber along the tyre (P2 (59)-(62)): above k_L the in-plane wave across
+    the sidewall is evanescent. The loss factor of the moduli is the sidewall's
+    bending loss factor (one rubber-cord material).
+    """
+    w = _validate.frequency(omega, allow_zero=False)
+    k = _normal_wavenumber(longitudinal_wavenumber(w, sidewall), kx)
+    return _line_stiffness(w, sidewall.mass_per_area, k, sidewall.length)
+
+
+def out_of_plane_wavenumbers(omega, sidewall, *, theta=None):
+    """Roots k_1 (travelling) and k_2 = -i k_e (evanescent) of P2 (39) [rad/m], shape omega.shape + (2,).
+
+    ``k^4 + chi_y k^2 - k_by^4 = 0`` with ``chi_y = N_y / B_s``, ``N_y = P l_s / (2 theta_0)``
+    (P2 (38), (56)) and ``k_by^4 = omega^2 mu_s / B_s``; complex with the loss factors.
+    """
+    from .conventions import outgoing_root
+
+    w = _validate.frequency(omega)
+    t = _theta0(sidewall, theta)
+    B = complex_modulus(sidewall.bending_stiffness, sidewall.bending_loss_factor)
+    N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
+    chi, kb4 = N / B, w**2 * sidewall.mass_per_area / B
+    root = np.sqrt(chi**2 / 4 + kb4)
+    return outgoing_root(np.sqrt(np.stack([-chi / 2 + root, -chi / 2 - root], axis=-1)))
+
+
+def out_of_plane_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact"):
+    """Input and transfer stiffness K_Q, K_QT of the straightened sidewall in bending and tension [N/m^2].
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``> 0``.
+    sidewall : Sidewall
+    theta : float, optional
+        Sidewall angle (sets the tension N_y = P l_s / (2 theta)); theta_0 by default.
+    kx : float
+        Belt wavenumber along the tyre [rad/m] (oblique waves, P2 (59)-(60)).
+    form : {"exact", "paper"}
+        ``"exact"``: the pinned strip solved directly: four waves (both roots, both
+        directions), w = 1 and zero moment at the belt edge, w = 0 and zero moment at
+        the hub; force ``F = -(Q + N_y dw/dy)`` at each end (P1 (27)).
+        ``"paper"``: P2 (50) and (53) as printed, which keep only the evanescent wave
+        from the belt edge. Derived from (45)-(49), the second term of (50) has
+        ``k_e^2 - chi_y`` (= k_1^2), not ``k_e^2 + chi_y``; with that correction it
+        equals the exact form once ``k_e l_s`` is a few (see the errata). (48) also
+        drops the minus sign of P1 (27).
+
+    Returns
+    -------
+    K_Q, K_QT : ndarray of complex
+        Force per unit length at the belt edge and at the hub per unit belt
+        displacement, under ``exp(+i omega t)``; ``K_Q -> N_y / l_s`` statically.
+    """
+    w = _validate.frequency(omega, allow_zero=False)
+    t = _theta0(sidewall, theta)
+    k = _normal_wavenumber(out_of_plane_wavenumbers(w, sidewall, theta=t), kx)
+    B = complex_modulus(sidewall.bending_stiffness, sidewall.bending_loss_factor)
+    N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
+    l = sidewall.length
+    if form == "paper":
+        k1, ke = k[..., 0], 1j * k[..., 1]  # k_2 = -i k_e
+        chi = N / B
+        a = np.exp(-2j * k1 * l)
+        KQ = B * k1 * ke * (1j * ke * (1 + a) * (k1**2 + chi) / ((ke**2 + k1**2) * (1 - a))
+                            - k1 * (ke**2 + chi) / (ke**2 + k1**2))
+        KQT = -2 * B * 1j * k1 * ke**2 * np.exp(-1j * k1 * l) * (k1**2 + chi) / ((1 - a) * (ke**2 + k1**2))
+        return KQ, KQT
+    if form != "exact":
+        raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
+    # w(y) = sum_j c_j exp(s_j (y - y_j)): each root once from the belt edge (y_j = 0, s = -i k) and once
+    # from the hub (y_j = l, s = +i k), so that no exponential grows (Im k <= 0): the basis stays bounded
+    kk = np.stack([k[..., 0], -k[..., 0], k[..., 1], -k[..., 1]], axis=-1)
+    s = -1j * kk
+    origin = np.array([0.0, l, 0.0, l])
+    E = lambda y: np.exp(s * (y - origin))
+    rows = np.stack([E(0.0), s**2 * E(0.0), E(l), s**2 * E(l)], axis=-2)  # w(0), w''(0), w(l), w''(l)
+    rhs = np.zeros(rows.shape[:-1], dtype=complex)
+    rhs[..., 0] = 1.0
+    c = np.linalg.solve(rows, rhs[..., None])[..., 0]
+    # -(Q + N w') with Q = -B (w''' - kx^2 w'): the force put in at y = 0; at y = l, with P2's sign
+    # for the force on the hub (its (54): K_QT -> -N_y / l_s statically)
+    force = lambda y: np.sum(c * (B * (s**3 - kx**2 * s) - N * s) * E(y), axis=-1)
+    return force(0.0), -force(l)
+
+
+def out_of_plane_limits(omega, sidewall, *, theta=None):
+    """The tension (54) and bending (55) limits of K_Q [N/m^2], each as printed.
+
+    (55) is twice the bending limit of the pinned strip (see the errata): the
+    exact :func:`out_of_plane_stiffness` tends to half of it.
+
+    Returns
+    -------
+    tension, bending : ndarray of complex
+    """
+    w = _validate.frequency(omega, allow_zero=False)
+    t = _theta0(sidewall, theta)
+    mu, l = sidewall.mass_per_area, sidewall.length
+    N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
+    B = complex_modulus(sidewall.bending_stiffness, sidewall.bending_loss_factor)
+    from .conventions import outgoing_root
+
+    kt = outgoing_root(w * np.sqrt(mu / N))
+    kb = outgoing_root((w**2 * mu / B) ** 0.25)
+    ratio = lambda k: (1 + np.exp(-2j * k * l)) / (1 - np.exp(-2j * k * l))
+    return 1j * w**2 * mu / kt * ratio(kt), 1j * w**2 * mu / kb * (ratio(kb) + 1j)
+
+
+def regime_frequency(sidewall, *, theta=None):
+    """Where tension gives way to bending across the sidewall, k_t = k_b, P2 (56) [Hz].
+
+    ``omega = N_y / sqrt(B_s mu_s)`` with ``N_y = P l_s / (2 theta_0)``.
+    """
+    t = _theta0(sidewall, theta)
+    return sidewall_tension(t, sidewall) / np.sqrt(sidewall.bending_stiffness * sidewall.mass_per_area) / (2 * np.pi)
+
+
+def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", bending=True):
+    """Input and transfer dynamic stiffness above the ring frequency, P2 (34)-(35), (57)-(58), (62) [N/m^2].
+
+    ``F / w = K_Q sin^2 theta_0 + K_N cos^2 theta_0`` and
+    ``F_T / w = -K_QT sin^2 theta_0 + K_NT cos^2 theta_0``. With ``bending=False``
+    the out-of-plane part is the tension limit (54), which makes these (57)-(58)
+    and, with ``kx`` above k_L, (62).
+
+    Returns
+    -------
+    K_input, K_transfer : ndarray of complex
+    """
+    w = _validate.frequency(omega, allow_zero=False)
+    t = _theta0(sidewall, theta)
+    KN, KNT = longitudinal_stiffness(w, sidewall, kx=kx)  # P2 (36)
+    if bending:
+        KQ, KQT = out_of_plane_stiffness(w, sidewall, theta=t, kx=kx, form=form)
+    else:
+        from .conventions import outgoing_root
+
+        N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
+        kt = _normal_wavenumber(outgoing_root(w * np.sqrt(sidewall.mass_per_area / N)), kx)
+        KQ, KQT = _line_stiffness(w, sidewall.mass_per_area, kt, sidewall.length)
+    s2, c2 = np.sin(t) ** 2, np.cos(t) ** 2
+    return KQ * s2 + KN * c2, -KQT * s2 + KNT * c2

@@ -260,7 +260,7 @@ def experiment_explorer():
 
 
 class SidewallExplorer(Explorer):
-    """The sidewall below its ring frequency (P2 section 2): pressure, aspect ratio, static load, E_s, t_s."""
+    """The sidewall (P2 sections 2-3): pressure, aspect ratio, static load, E_s, t_s and the belt wave speed."""
 
     def make_controls(self):
         s = SIDEWALL_TABLE_1
@@ -275,13 +275,16 @@ class SidewallExplorer(Explorer):
                                max=9, step=0.01),
             "thickness_mm": _slider(W.FloatSlider, "Sidewall thickness t_s [mm]", value=s.thickness * 1e3, min=2.0,
                                     max=15.0, step=0.5, readout_format=".1f"),
+            # the oblique case of P2 (59)-(62): the belt carries a wave k_x = omega / c_x
+            "belt_wave_speed": _slider(W.FloatSlider, "Belt wave speed c_x [m/s]", value=100.0, min=30.0,
+                                       max=400.0, step=5.0, readout_format=".0f"),
         }
 
     def figure_args(self):
         v = self.values()
         s = replace(SIDEWALL_TABLE_1, pressure=v["pressure_bar"] * BAR, length=v["aspect"] * SIDEWALL_TABLE_1.width,
                     modulus=v["modulus"], thickness=v["thickness_mm"] / 1e3)
-        return s, {"load": v["load"]}
+        return s, {"load": v["load"], "belt_wave_speed": v["belt_wave_speed"]}
 
     def status_text(self, s, kwargs):
         from . import sidewall as sw
@@ -293,5 +296,5 @@ class SidewallExplorer(Explorer):
 
 
 def sidewall_explorer():
-    """Explorer of the sidewall's dynamic stiffness below its ring frequency (P2 Figures 5, 7, 8)."""
+    """Explorer of the sidewall's input and transfer dynamic stiffness (P2 Figures 5, 7, 8, 14)."""
     return SidewallExplorer(_figures.sidewall_stiffness_spectrum)
