@@ -264,3 +264,24 @@ def test_regime_frequency_is_where_tension_and_bending_wavenumbers_meet():
     kt = w * np.sqrt(S.mass_per_area / sw.sidewall_tension(t0, S))
     kb = (w**2 * S.mass_per_area / S.bending_stiffness) ** 0.25
     assert_allclose(kt, kb)
+
+
+def test_strip_stiffness_matrix_is_reciprocal_and_holds_k_q():
+    K = sw.out_of_plane_stiffness_matrix(W, S)
+    assert_allclose(K[..., 0, 1], K[..., 1, 0], rtol=1e-9)  # reciprocity, with damping
+    KQ, KQT = sw.out_of_plane_stiffness(W, S)
+    assert_allclose(K[..., 0, 0], KQ)
+    assert_allclose(K[..., 1, 1], KQ)  # a uniform strip looks the same from either end
+    assert_allclose(K[..., 1, 0], KQT)
+
+
+def test_approximate_wavenumbers_43_in_their_limits():
+    lossless = replace(S, bending_loss_factor=0.0, tension_loss_factor=0.0)
+    exact = sw.out_of_plane_wavenumbers(W, lossless)
+    approx = sw.out_of_plane_wavenumbers_approx(W, lossless)
+    f_r = sw.regime_frequency(lossless)
+    far = (W / (2 * np.pi) < f_r / 10) | (W / (2 * np.pi) > f_r * 10)
+    assert_allclose(approx[far], exact[far], rtol=0.05)
+    assert np.all(np.abs(approx / exact - 1) < 0.3)  # a fair interpolation in between
+    printed = sw.out_of_plane_wavenumbers_approx(W, lossless, printed=True)
+    assert np.max(np.abs(printed[far, 1] / exact[far, 1] - 1)) > 0.5  # the printed (43b) swaps its limits

@@ -176,4 +176,12 @@ ERRATA = (
         "i B_s k_b^3 (1 + i). The exact strip agrees with the halved form to 1e-5.",
         "tests/test_sidewall.py::test_bending_limit_of_the_strip_is_half_of_equation_55",
     ),
+    Erratum(
+        "P2-eq43b-limits", "P2 section 3.2, eq. (43b)",
+        r"k_2^2 = -\frac{\chi_y k_{by}^2}{\chi_y + k_{by}^2}",
+        r"k_2^2 \approx -(\chi_y + k_{by}^2) \quad (\text{exactly } k_2^2 = -(k_1^2 + \chi_y))",
+        "The printed interpolation tends to -k_b^2 where tension dominates and to -chi_y where bending does: the "
+        "opposite of its own limits (41b), k_2 = -i chi_y^(1/2), and (42b), k_2 = -i k_b. The sum has both.",
+        "tests/test_sidewall.py::test_approximate_wavenumbers_43_in_their_limits",
+    ),
 )

@@ -1,4 +1,4 @@
-"""The sidewall below its ring frequency: P2 (Pinnington 2002) section 2.
+"""The sidewall below its ring frequency (P2 (Pinnington 2002) section 2) and above it (section 3).
 
 An inextensible membrane arc of length l_s, pressurised, holding the belt
 edge; the angle theta is the half-angle its arc subtends (radius
@@ -23,7 +23,9 @@ __all__ = [
     "displacement_ratio_small_angle", "static_force", "equilibrium_angle", "angle_under_load",
     "cavity_volume", "cavity_volume_slope", "tension_stiffness", "tension_stiffness_small_angle",
     "tension_stiffness_aspect", "arc_bending_stiffness", "arc_bending_stiffness_small_angle",
-    "dynamic_mass", "dynamic_stiffness", "ring_frequency", "sidewall_tension",
+    "dynamic_mass", "dynamic_stiffness", "ring_frequency", "sidewall_tension", "longitudinal_wavenumber",
+    "longitudinal_stiffness", "out_of_plane_wavenumbers", "out_of_plane_wavenumbers_approx", "out_of_plane_stiffness",
+    "out_of_plane_stiffness_matrix", "out_of_plane_limits", "regime_frequency", "straight_stiffness",
 ]
 
 
@@ -353,20 +355,65 @@ def out_of_plane_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact")
         return KQ, KQT
     if form != "exact":
         raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
-    # w(y) = sum_j c_j exp(s_j (y - y_j)): each root once from the belt edge (y_j = 0, s = -i k) and once
-    # from the hub (y_j = l, s = +i k), so that no exponential grows (Im k <= 0): the basis stays bounded
+    F = _strip_forces(k, B, N, l, kx, np.array([1.0, 0.0]))
+    return F[..., 0], -F[..., 1]
+
+
+def _strip_forces(k, B, N, l, kx, ends):
+    """Forces at both ends of the pinned strip for end displacements ``ends = (w(0), w(l))``.
+
+    w(y) = sum_j c_j exp(s_j (y - y_j)): each root once from the belt edge (y_j = 0, s = -i k) and
+    once from the hub (y_j = l, s = +i k), so that no exponential grows (Im k <= 0). Zero moment
+    (w'' = 0) at both pinned ends. Returns ``-(Q + N w')`` at y = 0 and at y = l, with
+    ``Q = -B (w''' - kx^2 w')``, shape ``k.shape[:-1] + (2,)``.
+    """
     kk = np.stack([k[..., 0], -k[..., 0], k[..., 1], -k[..., 1]], axis=-1)
     s = -1j * kk
     origin = np.array([0.0, l, 0.0, l])
     E = lambda y: np.exp(s * (y - origin))
     rows = np.stack([E(0.0), s**2 * E(0.0), E(l), s**2 * E(l)], axis=-2)  # w(0), w''(0), w(l), w''(l)
     rhs = np.zeros(rows.shape[:-1], dtype=complex)
-    rhs[..., 0] = 1.0
+    rhs[..., 0], rhs[..., 2] = ends
     c = np.linalg.solve(rows, rhs[..., None])[..., 0]
-    # -(Q + N w') with Q = -B (w''' - kx^2 w'): the force put in at y = 0; at y = l, with P2's sign
-    # for the force on the hub (its (54): K_QT -> -N_y / l_s statically)
     force = lambda y: np.sum(c * (B * (s**3 - kx**2 * s) - N * s) * E(y), axis=-1)
-    return force(0.0), -force(l)
+    return np.stack([force(0.0), force(l)], axis=-1)
+
+
+def out_of_plane_stiffness_matrix(omega, sidewall, *, theta=None, kx=0.0):
+    """The 2 x 2 dynamic stiffness matrix of the pinned strip across the sidewall [N/m^2].
+
+    Entry (i, j) is the force put in at end i (0: belt edge, 1: hub) per unit
+    displacement of end j, the other end held: symmetric by reciprocity, even
+    with damping. K_Q is entry (0, 0) and P2's K_QT entry (1, 0) (statically -N_y / l_s).
+    """
+    w = _validate.frequency(omega, allow_zero=False)
+    t = _theta0(sidewall, theta)
+    k = _normal_wavenumber(out_of_plane_wavenumbers(w, sidewall, theta=t), kx)
+    B = complex_modulus(sidewall.bending_stiffness, sidewall.bending_loss_factor)
+    N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
+    l = sidewall.length
+    col0 = _strip_forces(k, B, N, l, kx, np.array([1.0, 0.0]))
+    col1 = _strip_forces(k, B, N, l, kx, np.array([0.0, 1.0]))
+    # the force put in at the hub end is +(Q + N w') there (the outward normal is -y at y = 0, +y at y = l)
+    col0[..., 1] *= -1
+    col1[..., 1] *= -1
+    return np.stack([col0, col1], axis=-1)
+
+
+def out_of_plane_wavenumbers_approx(omega, sidewall, *, theta=None, printed=False):
+    """P2 (43a, b), lossless: ``k_1^2 = k_t^2 k_b^2 / (k_t^2 + k_b^2)`` and ``k_2^2 = -(chi + k_b^2)`` [rad/m].
+
+    P2 (43b) prints ``k_2^2 = -chi k_b^2 / (chi + k_b^2)`` (``printed=True``), which
+    swaps the two limits (41b) and (42b): it tends to -k_b^2 where tension rules
+    and to -chi where bending does. ``-(chi + k_b^2)`` has the right limits (and
+    k_e^2 = k_1^2 + chi exactly).
+    """
+    w = _validate.frequency(omega)
+    t = _theta0(sidewall, theta)
+    N, B, mu = sidewall_tension(t, sidewall), sidewall.bending_stiffness, sidewall.mass_per_area
+    kt2, kb2, chi = w**2 * mu / N, w * np.sqrt(mu / B), N / B
+    ke2 = chi * kb2 / (chi + kb2) if printed else chi + kb2
+    return np.stack([np.sqrt(kt2 * kb2 / (kt2 + kb2)) + 0j, -1j * np.sqrt(ke2)], axis=-1)
 
 
 def out_of_plane_limits(omega, sidewall, *, theta=None):
