@@ -39,8 +39,7 @@ from . import belt as _belt
 from . import crossbelt as _crossbelt
 from . import measurement as _measurement
 from . import sidewall as _sidewall
-from .parameters import SIDEWALL_FIG7, SIDEWALL_TABLE_1
-from .parameters import BAR, TABLE_1, belt_tension_from_pressure
+from .parameters import BAR, SIDEWALL_FIG7, SIDEWALL_TABLE_1, TABLE_1, belt_tension_from_pressure
 
 __all__ = ["Claim", "Verdict", "CLAIMS", "ledger", "markdown_table", "method_table", "SPEED_OF_SOUND_AIR"]
 
@@ -679,10 +678,8 @@ CLAIMS = CLAIMS + (
 
 
 def _figure_ratio():
-    from .figures import p2_fig12
-
-    spec = p2_fig12(f=np.geomspace(500.0, 2000.0, 200))
-    return spec.curves[0].y / spec.curves[1].y
+    tension, longitudinal = _sidewall.transfer_contributions(_hz(np.geomspace(500.0, 2000.0, 200)), SIDEWALL_TABLE_1)
+    return np.abs(longitudinal) / np.abs(tension)
 
 
 def ledger(chapter=None):

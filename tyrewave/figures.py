@@ -347,17 +347,11 @@ def p2_fig12(sidewall=SIDEWALL_TABLE_1, f=None, *, kx=0.0):
     """
     f = frequency_axis(100.0, 1.0e4, 400) if f is None else np.asarray(f, dtype=float)
     w = 2 * np.pi * f
-    t0 = _sidewall.equilibrium_angle(sidewall)
-    _, KNT = _sidewall.longitudinal_stiffness(w, sidewall, kx=kx)
-    N = _sidewall.sidewall_tension(t0, sidewall)
-    _, KQT = _sidewall._line_stiffness(w, sidewall.mass_per_area, w * np.sqrt(sidewall.mass_per_area / N) + 0j,
-                                       sidewall.length)
+    tension, longitudinal = _sidewall.transfer_contributions(w, sidewall, kx=kx)
     above = f > _sidewall.ring_frequency(sidewall)
     curves = (
-        Curve("longitudinal contribution", "N/m^2", np.where(above, np.abs(KNT * np.cos(t0) ** 2), np.nan),
-              _style(SOLID)),
-        Curve("tension contribution", "N/m^2", np.where(above, np.abs(KQT * np.sin(t0) ** 2), np.nan),
-              _style(DASHED)),
+        Curve("longitudinal contribution", "N/m^2", np.where(above, np.abs(longitudinal), np.nan), _style(SOLID)),
+        Curve("tension contribution", "N/m^2", np.where(above, np.abs(tension), np.nan), _style(DASHED)),
     )
     return FigureSpec("P2-12", "Transfer dynamic stiffness above the ring frequency, k_x = 0", "frequency_Hz", f,
                       curves, "Frequency [Hz]", "|K_T| [N/m$^2$]", ylim=(1e4, 1e9))

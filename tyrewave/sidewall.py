@@ -26,6 +26,7 @@ __all__ = [
     "dynamic_mass", "dynamic_stiffness", "ring_frequency", "sidewall_tension", "longitudinal_wavenumber",
     "longitudinal_stiffness", "out_of_plane_wavenumbers", "out_of_plane_wavenumbers_approx", "out_of_plane_stiffness",
     "out_of_plane_stiffness_matrix", "out_of_plane_limits", "regime_frequency", "straight_stiffness",
+    "transfer_contributions",
 ]
 
 
@@ -446,6 +447,26 @@ def regime_frequency(sidewall, *, theta=None):
     """
     t = _theta0(sidewall, theta)
     return sidewall_tension(t, sidewall) / np.sqrt(sidewall.bending_stiffness * sidewall.mass_per_area) / (2 * np.pi)
+
+
+def transfer_contributions(omega, sidewall, *, theta=None, kx=0.0):
+    """The two terms of the transfer stiffness (58) [N/m^2]: tension ``-K_QT sin^2`` and longitudinal ``K_NT cos^2``.
+
+    The out-of-plane part in the tension limit (54), as in P2 (57)-(58) and Figure 12.
+
+    Returns
+    -------
+    tension, longitudinal : ndarray of complex
+    """
+    w = _validate.frequency(omega, allow_zero=False)
+    t = _theta0(sidewall, theta)
+    from .conventions import outgoing_root
+
+    N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
+    kt = _normal_wavenumber(outgoing_root(w * np.sqrt(sidewall.mass_per_area / N)), kx)
+    _, KQT = _line_stiffness(w, sidewall.mass_per_area, kt, sidewall.length)
+    _, KNT = longitudinal_stiffness(w, sidewall, kx=kx)
+    return -KQT * np.sin(t) ** 2, KNT * np.cos(t) ** 2
 
 
 def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", bending=True):
