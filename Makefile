@@ -2,6 +2,7 @@
 #   make book     build the HTML book offline into _build/html
 #   make test     everything CI runs
 #   make lab      JupyterLab on the chapters, live widgets
+#   make explore  the explorer app (Voila) on 127.0.0.1
 # Each target sets up what it needs: a local .venv from the pinned requirements, and
 # the book's static JavaScript fetched once from the npm registry into _vendor/.
 
@@ -13,7 +14,7 @@ VENDOR := _vendor/static
 NPM_PACKAGES := mathjax@3.2.2 requirejs@2.3.8 @jupyter-widgets/html-manager@1.0.15
 NOTEBOOKS := book exercises
 
-.PHONY: book test test-package test-notebooks test-html lab figures claims execute clean
+.PHONY: book test test-package test-notebooks test-html lab explore figures claims execute clean
 
 $(STAMP): requirements.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -70,6 +71,10 @@ $(VENV)/.lab-installed: requirements-lab.txt $(STAMP)
 
 lab: $(VENV)/.lab-installed
 	$(BIN)/jupyter lab --ip=127.0.0.1 $$( [ "$$(id -u)" = 0 ] && echo --allow-root ) book/preface.ipynb
+
+# The explorers as a small app with no code showing, on loopback only; Ctrl-C stops it.
+explore: $(STAMP)
+	$(BIN)/python -m tyrewave explore --host 127.0.0.1 --port 8866
 
 clean:
 	rm -rf _build _vendor

@@ -4,7 +4,7 @@ author: the tyrewave authors
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [".venv", "_build", "_vendor", "tests", "tyrewave", "benchmarks", "node_modules",
+exclude_patterns: [".venv", "_build", "_vendor", "tests", "tyrewave", "benchmarks", "node_modules", "app",
                    "**.ipynb_checkpoints", ".hypothesis", "*.egg-info", "README.md"]
 
 execute:

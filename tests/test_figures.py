@@ -54,3 +54,15 @@ def test_cli_writes_png_and_csv(tmp_path):
 def test_cli_writes_all_figures(tmp_path):
     assert main(["figures", "--out", str(tmp_path)]) == 0
     assert sorted(p.stem for p in tmp_path.glob("*.png")) == sorted(figures.FIGURES)
+
+
+@pytest.mark.parametrize("fig_id", sorted(figures.FIGURES))
+def test_curves_survive_a_greyscale_print(fig_id):
+    """Black and greys only, and no two curves of a panel with the same line style and grey."""
+    spec = figures.figure(fig_id)
+    for panel in range(spec.panels):
+        styles = [(str(c.style.get("linestyle")), str(c.style.get("color"))) for c in spec.curves if c.panel == panel]
+        for _, colour in styles:
+            assert colour == "black" or 0.0 <= float(colour) <= 1.0
+        if spec.kind == "lines":
+            assert len(set(styles)) == len(styles)

@@ -2,7 +2,9 @@
 
 from dataclasses import replace
 
+import ipywidgets as W
 import numpy as np
+import pytest
 from numpy.testing import assert_allclose
 
 from tyrewave import TABLE_1, BAR, belt, figures, widgets
@@ -73,3 +75,43 @@ def test_sidewall_explorer_load_moves_the_angle():
     w = 2 * np.pi * ex.f
     _, K_tr = sw.straight_stiffness(w, s, theta=t, kx=w / 150.0, bending=False)
     assert_allclose(ex.lines[1].get_ydata()[~below], np.abs(K_tr)[~below])
+
+
+def test_a_bad_value_in_a_text_field_gets_a_message_not_a_traceback():
+    ex = widgets.experiment_explorer()
+    good = ex.image.value
+    for bad in ("fast", "700-400", "5000-5001"):
+        ex.controls["band"].value = bad
+        assert "Not drawn" in ex.message.value
+        assert ex.image.value == good  # the last good figure stays
+    ex.controls["band"].value = "400-700"
+    assert ex.message.value == ""
+
+
+@pytest.mark.parametrize("name", list(widgets.EXPLORERS))
+def test_every_slider_swept_end_to_end(name):
+    ex = widgets.EXPLORERS[name][2]()
+    for key, control in ex.controls.items():
+        if not hasattr(control, "min"):
+            continue
+        if isinstance(control, W.FloatLogSlider):
+            values = control.base ** np.linspace(control.min, control.max, 6)
+        else:
+            values = np.linspace(control.min, control.max, 6)
+        for v in values:
+            control.value = type(control.value)(v)
+            assert ex.message.value == "", (key, v, ex.message.value)
+            for line in ex.lines:
+                y = np.asarray(line.get_ydata(), dtype=float)
+                assert np.any(np.isfinite(y)) and not np.any(np.isinf(y)), (key, v, line.get_label())
+        ex.reset()
+
+
+def test_the_download_holds_the_parameters_and_the_curves():
+    import base64
+
+    ex = widgets.mobility_explorer()
+    ex.controls["tension_kN"].value = 30.0
+    data = base64.b64decode(ex.download.value.split("base64,")[1].split('"')[0]).decode()
+    assert "Belt.tension = 30000.0" in data
+    assert data.splitlines()[len(ex.parameter_lines()) + 1].startswith("frequency_Hz,")

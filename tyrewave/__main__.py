@@ -1,7 +1,9 @@
 """Command line: ``python -m tyrewave figure P1-4 --png F --csv F``, ``figures --out DIR``, ``claims``."""
 
 import argparse
+import ipaddress
 import json
+import subprocess
 import sys
 from pathlib import Path
 
@@ -31,7 +33,14 @@ def main(argv=None):
     led = sub.add_parser("claims", help="print the claims ledger")
     led.add_argument("--json", action="store_true", help="machine-readable output")
     led.add_argument("--chapter", help="only this chapter's claims")
+    app = sub.add_parser("explore", help="serve the explorer app (Voila) on this machine only")
+    app.add_argument("--host", default="127.0.0.1", help="a loopback address (127.0.0.1, ::1 or localhost)")
+    app.add_argument("--port", type=int, default=8866)
+    app.add_argument("--no-browser", action="store_true")
     args = parser.parse_args(argv)
+
+    if args.command == "explore":
+        return explore(args.host, args.port, open_browser=not args.no_browser)
 
     if args.command == "figure":
         if not (args.png or args.csv):
@@ -57,6 +66,43 @@ def main(argv=None):
             n = sum(v.agrees for v in verdicts)
             print(f"{n} of {len(verdicts)} claims agree")
     return 0
+
+
+def is_loopback(host):
+    """True for 'localhost' and for addresses in 127.0.0.0/8 or ::1."""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+def explore(host="127.0.0.1", port=8866, *, open_browser=True):
+    """Serve the explorers of ``app/`` with Voila on a loopback address; Ctrl-C stops it cleanly."""
+    if not is_loopback(host):
+        print(f"tyrewave explore: refusing to serve on {host!r}: only a loopback address "
+              "(127.0.0.1, ::1, localhost) is allowed", file=sys.stderr)
+        return 2
+    if not 0 < port < 65536:
+        print(f"tyrewave explore: port must be in 1..65535, got {port}", file=sys.stderr)
+        return 2
+    app = Path(__file__).resolve().parent.parent / "app"
+    cmd = [sys.executable, "-m", "voila", str(app), f"--Voila.ip={host}", f"--port={port}",
+           "--Voila.root_dir=" + str(app), "--VoilaConfiguration.show_tracebacks=False"]
+    if not open_browser:
+        cmd.append("--no-browser")
+    print(f"tyrewave explorers at http://{host}:{port}/voila/render/index.ipynb (Ctrl-C stops)")
+    proc = subprocess.Popen(cmd)
+    try:
+        return proc.wait()
+    except KeyboardInterrupt:
+        proc.terminate()
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+        return 0
 
 
 if __name__ == "__main__":

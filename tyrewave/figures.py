@@ -567,13 +567,26 @@ def render(spec, ax=None, *, reference=None, legend=True):
     return fig
 
 
-def write_csv(spec, path):
-    """Write the plotted curves: the x column, then one column per curve (label [unit])."""
-    with open(path, "w", newline="") as fh:
-        out = csv.writer(fh)
-        out.writerow([spec.x_name] + [c.column for c in spec.curves])
-        for i, xv in enumerate(spec.x):
-            out.writerow([f"{xv:.10g}"] + [f"{c.y[i]:.10g}" for c in spec.curves])
+def write_csv(spec, path, *, comments=()):
+    """Write the plotted curves: the x column, then one column per curve (label [unit]).
+
+    ``path`` is a file name or an open text file; ``comments`` are written first
+    as lines starting with ``#`` (the explorers put their parameter set there).
+    """
+    if hasattr(path, "write"):
+        _write_rows(spec, path, comments)
+    else:
+        with open(path, "w", newline="") as fh:
+            _write_rows(spec, fh, comments)
+
+
+def _write_rows(spec, fh, comments):
+    for line in comments:
+        fh.write(f"# {line}\n")
+    out = csv.writer(fh)
+    out.writerow([spec.x_name] + [c.column for c in spec.curves])
+    for i, xv in enumerate(spec.x):
+        out.writerow([f"{xv:.10g}"] + [f"{c.y[i]:.10g}" for c in spec.curves])
 
 
 def _finish_drawing(fig, ax, xlim, ylim):

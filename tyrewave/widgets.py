@@ -7,8 +7,10 @@ is shown as a PNG in an Image widget (no Output widget, no kernel-side
 display: the same bytes in JupyterLab, Voila and a saved notebook).
 """
 
+import base64
+import html
 import io
-from dataclasses import replace
+from dataclasses import fields, replace
 
 import ipywidgets as W
 import numpy as np
@@ -66,6 +68,8 @@ class Explorer:
         self.reset_button.on_click(lambda _: self.reset())
         self.paper_values = {name: c.value for name, c in self.controls.items()}
         self.status = W.HTML()
+        self.message = W.HTML()
+        self.download = W.HTML()
         self.image = W.Image(format="png", layout=W.Layout(width="640px"))
         belt, kwargs = self.figure_args()
         self.reference = figure_fn(belt, self.f, **kwargs)
@@ -108,9 +112,29 @@ class Explorer:
             line.set_ydata(curve.y)
         self.status.value = self.status_text(belt, kwargs) + " (grey: the paper's values)"
 
+    def parameter_lines(self):
+        """The parameter set drawn, one ``name = value`` line per field and keyword."""
+        belt, kwargs = self.figure_args()
+        lines = [f"{type(belt).__name__}.{f.name} = {getattr(belt, f.name)!r}" for f in fields(belt)]
+        return lines + [f"{k} = {v!r}" for k, v in kwargs.items()]
+
+    def csv_text(self):
+        """The curves drawn, as CSV, with the parameter set as comment lines."""
+        buf = io.StringIO()
+        _figures.write_csv(self.spec, buf, comments=[f"{self.spec.id}: {self.spec.title}", *self.parameter_lines()])
+        return buf.getvalue()
+
     def update(self):
-        """Recompute, redraw and show the figure."""
-        self.recompute()
+        """Recompute, redraw and show the figure; a bad value is reported, not raised."""
+        try:
+            self.recompute()
+        except ValueError as err:
+            self.message.value = f'<span style="color:#b00020">Not drawn: {html.escape(str(err))}</span>'
+            return
+        self.message.value = ""
+        data = base64.b64encode(self.csv_text().encode()).decode()
+        self.download.value = (f'<a download="{self.spec.id}.csv" href="data:text/csv;base64,{data}">'
+                               "Download the curves and the parameters (CSV)</a>")
         self.canvas.restore_region(self.background)
         for line in self.lines:
             line.axes.draw_artist(line)
@@ -131,7 +155,8 @@ class Explorer:
     @property
     def widget(self):
         """The explorer as one ipywidgets box."""
-        return W.VBox([*self.controls.values(), self.reset_button, self.status, self.image])
+        return W.VBox([*self.controls.values(), self.reset_button, self.status, self.message, self.image,
+                       self.download])
 
     def _ipython_display_(self):
         display(self.widget)
@@ -155,10 +180,10 @@ class BeltExplorer(Explorer):
                                   min=0.0, max=0.5, step=0.01),
             "tension_loss": _slider(W.FloatSlider, "Tension loss factor", value=TABLE_1.tension_loss_factor,
                                     min=0.0, max=0.5, step=0.01),
-            "rotary_inertia_on": W.Checkbox(value=True, description="Rotary inertia", style=_STYLE),
+            "rotary_inertia_on": W.Checkbox(value=True, description="Rotary inertia", style=_STYLE, layout=_LAYOUT),
             "sidewall_stiffness": _slider(W.FloatLogSlider, "Sidewall K_s [N/m^2]", value=1e3, base=10,
                                           min=3, max=7, step=0.1),
-            "sidewall_on": W.Checkbox(value=False, description="Sidewall foundation", style=_STYLE),
+            "sidewall_on": W.Checkbox(value=False, description="Sidewall foundation", style=_STYLE, layout=_LAYOUT),
         }
 
     def figure_args(self):
@@ -223,8 +248,16 @@ def crossbelt_explorer():
 class ExperimentExplorer(Explorer):
     """The virtual wave-speed experiment of P1 section 5: spacing, distance from the pad, noise, averaging."""
 
-    #: the band of the phase-slope fit [Hz]
-    band = (400.0, 700.0)
+    def fit_band(self):
+        """The phase-slope fit band typed into the text field, ``"low-high"`` in Hz."""
+        text = self.controls["band"].value
+        try:
+            lo, hi = (float(v) for v in text.replace(" ", "").split("-"))
+        except ValueError:
+            raise ValueError(f"the fit band must read low-high in Hz, e.g. 400-700; got {text!r}") from None
+        if not 0 < lo < hi:
+            raise ValueError(f"the fit band needs 0 < low < high [Hz]; got {text!r}")
+        return lo, hi
 
     def make_controls(self):
         return {
@@ -235,8 +268,11 @@ class ExperimentExplorer(Explorer):
             "noise": _slider(W.FloatLogSlider, "Noise floor (relative)", value=0.01, base=10, min=-4, max=0,
                              step=0.25),
             "averages": _slider(W.IntSlider, "Averages", value=40, min=1, max=200),
-            "ring": W.Checkbox(value=True, description="Belt closed into a ring", style=_STYLE),
-            "point": W.Checkbox(value=False, description="Pad as a point force (cross-belt modes)", style=_STYLE),
+            "ring": W.Checkbox(value=True, description="Belt closed into a ring", style=_STYLE, layout=_LAYOUT),
+            "point": W.Checkbox(value=False, description="Pad as a point force (cross-belt modes)", style=_STYLE,
+                                layout=_LAYOUT),
+            "band": W.Text(value="400-700", description="Fit band [Hz], low-high", style=_STYLE, layout=_LAYOUT,
+                           continuous_update=False),
         }
 
     def figure_args(self):
@@ -249,8 +285,9 @@ class ExperimentExplorer(Explorer):
         from . import measurement
 
         phase = self.spec.curve("virtual measurement, phase delay").y  # the spec just recomputed
-        c, sigma = measurement.fit_phase_slope(self.spec.x, phase, kwargs["spacing"], self.band)
-        return (f"group speed from the (unweighted) phase slope over {self.band[0]:.0f}-{self.band[1]:.0f} Hz: "
+        band = self.fit_band()
+        c, sigma = measurement.fit_phase_slope(self.spec.x, phase, kwargs["spacing"], band)
+        return (f"group speed from the (unweighted) phase slope over {band[0]:.0f}-{band[1]:.0f} Hz: "
                 f"{c:.0f} &plusmn; {sigma:.0f} m/s (the paper: 148 m/s)")
 
 
@@ -298,3 +335,32 @@ class SidewallExplorer(Explorer):
 def sidewall_explorer():
     """Explorer of the sidewall's input and transfer dynamic stiffness (P2 Figures 5, 7, 8, 14)."""
     return SidewallExplorer(_figures.sidewall_stiffness_spectrum)
+
+
+#: The explorers of the app and the book, by name: (title, what it shows, factory).
+EXPLORERS = {
+    "dispersion": ("Dispersion", "Wavenumbers of the belt, P1 Figure 4", dispersion_explorer),
+    "mobility": ("Mobility", "Input and transfer mobility, P1 Figure 8", mobility_explorer),
+    "crossbelt": ("Cross-belt modes", "Roots of a cross-belt mode against m = 0, P1 Figure 10", crossbelt_explorer),
+    "experiment": ("Wave-speed experiment", "The virtual phase-slope measurement, P1 Figure 13", experiment_explorer),
+    "sidewall": ("Sidewall", "Input and transfer stiffness of the sidewall, P2 Figures 5, 7, 8, 14", sidewall_explorer),
+}
+
+
+def app_page(name):
+    """One page of the explorer app: a heading, what it shows, and the explorer."""
+    try:
+        title, what, factory = EXPLORERS[name]
+    except KeyError:
+        raise ValueError(f"unknown explorer {name!r}; known: {', '.join(EXPLORERS)}") from None
+    head = W.HTML(f"<h2>{html.escape(title)}</h2><p>{html.escape(what)}. Start: the papers' values; "
+                  '"Reset" returns to them. <a href="index.ipynb">All explorers</a></p>')
+    return W.VBox([head, factory().widget])
+
+
+def app_index():
+    """The landing page of the explorer app: a link to each explorer."""
+    items = "".join(f'<li><a href="{name}.ipynb">{html.escape(t)}</a>: {html.escape(w)}</li>'
+                    for name, (t, w, _) in EXPLORERS.items())
+    return W.HTML("<h1>tyrewave explorers</h1><p>Waves in a tyre belt, after Pinnington and Briscoe (2002) and "
+                  f"Pinnington (2002). Each explorer starts at the papers' values.</p><ul>{items}</ul>")

@@ -1,0 +1,100 @@
+"""The explorer app (``make explore``): served on loopback by Voila, driven in Chromium."""
+
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, SCREENSHOTS
+from tyrewave.__main__ import is_loopback, main
+from tyrewave.widgets import EXPLORERS
+
+
+def _free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def app():
+    port = _free_port()
+    proc = subprocess.Popen([sys.executable, "-m", "tyrewave", "explore", "--port", str(port), "--no-browser"],
+                            cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    base = f"http://127.0.0.1:{port}"
+    for _ in range(120):
+        try:
+            urllib.request.urlopen(base + "/", timeout=2)
+            break
+        except OSError:
+            time.sleep(0.5)
+    else:
+        proc.kill()
+        pytest.fail("the explorer app did not start")
+    yield base
+    proc.terminate()
+    proc.wait(timeout=20)
+
+
+def test_refuses_a_non_loopback_address(capsys):
+    assert main(["explore", "--host", "0.0.0.0"]) == 2
+    assert "only a loopback address" in capsys.readouterr().err
+    assert not is_loopback("192.168.1.2") and is_loopback("127.0.0.1") and is_loopback("::1")
+
+
+def _open(browser, url):
+    ctx = browser.new_context(viewport={"width": 1100, "height": 1400})
+    pg = ctx.new_page()
+    outside, errors = [], []
+    pg.route(lambda u: not u.startswith(("blob:", "data:")),
+             lambda r: r.continue_() if r.request.url.startswith("http://127.0.0.1") else (outside.append(r.request.url), r.abort()))
+    pg.on("pageerror", lambda e: errors.append(str(e)))
+    pg.goto(url, wait_until="load", timeout=60000)
+    return ctx, pg, outside, errors
+
+
+def test_landing_page_lists_every_explorer(browser, app):
+    ctx, pg, outside, errors = _open(browser, app + "/voila/render/index.ipynb")
+    pg.wait_for_selector("text=tyrewave explorers", timeout=60000)
+    links = pg.eval_on_selector_all("a", "els => els.map(e => e.getAttribute('href'))")
+    for name in EXPLORERS:
+        assert f"{name}.ipynb" in links
+    ctx.close()
+    assert not errors
+
+
+@pytest.mark.parametrize("name", list(EXPLORERS))
+def test_each_explorer_renders_with_labelled_controls(browser, app, name):
+    ctx, pg, outside, errors = _open(browser, app + f"/voila/render/{name}.ipynb")
+    pg.wait_for_selector(".widget-slider", timeout=60000)
+    pg.wait_for_function("() => [...document.images].some(i => i.naturalWidth > 300)", timeout=60000)
+    labels = pg.eval_on_selector_all(".widget-slider .widget-label", "els => els.map(e => e.textContent.trim())")
+    assert labels and all(labels)
+    assert pg.locator("text=Download the curves").count() == 1
+    assert pg.locator(".jp-OutputArea-output pre:has-text('Traceback')").count() == 0
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    pg.screenshot(path=str(SCREENSHOTS / f"app_{name}.png"), full_page=True)
+    ctx.close()
+    assert not errors
+
+
+def test_moving_a_slider_recomputes_to_the_package_value(browser, app):
+    ctx, pg, outside, errors = _open(browser, app + "/voila/render/dispersion.ipynb")
+    pg.wait_for_selector(".widget-slider", timeout=60000)
+    pg.wait_for_function("() => [...document.images].some(i => i.naturalWidth > 300)", timeout=60000)
+    before = pg.eval_on_selector_all("img", "els => els.map(e => e.src).join()")
+    handle = pg.locator(".widget-slider").first.locator(".noUi-handle")
+    handle.focus()
+    for _ in range(3):  # three steps of 0.5 kN/m up from Table 1's 59.0
+        handle.press("ArrowRight")
+    expected = f"{59.0e3 + 3 * 0.5e3:.3g}"  # what the status line prints for the belt the package builds
+    pg.wait_for_function(f"() => document.body.innerText.includes('= {expected} N/m')", timeout=30000)
+    after = pg.eval_on_selector_all("img", "els => els.map(e => e.src).join()")
+    assert after != before
+    pg.screenshot(path=str(SCREENSHOTS / "app_dispersion_moved.png"), full_page=True)
+    ctx.close()
+    assert not errors
