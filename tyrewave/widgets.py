@@ -308,7 +308,7 @@ class SidewallExplorer(Explorer):
                               step=0.005, readout_format=".3f"),
             "load": _slider(W.FloatSlider, "Static load F / (P b)", value=0.0, min=-0.95, max=1.0, step=0.05,
                             readout_format=".2f"),
-            "modulus": _slider(W.FloatLogSlider, "Sidewall modulus E_s [N/m^2]", value=s.modulus, base=10, min=7,
+            "modulus": _slider(W.FloatLogSlider, "Modulus E_s [N/m^2]", value=s.modulus, base=10, min=7,
                                max=9, step=0.01),
             "thickness_mm": _slider(W.FloatSlider, "Sidewall thickness t_s [mm]", value=s.thickness * 1e3, min=2.0,
                                     max=15.0, step=0.5, readout_format=".1f"),

@@ -1,12 +1,14 @@
 """The explorer app (``make explore``): served on loopback by Voila, driven in Chromium."""
 
+import html
+import re
 import socket
 import subprocess
 import sys
 import time
 import urllib.request
 
-import numpy as np
+import ipywidgets as W
 import pytest
 
 from conftest import ROOT, SCREENSHOTS
@@ -96,5 +98,43 @@ def test_moving_a_slider_recomputes_to_the_package_value(browser, app):
     after = pg.eval_on_selector_all("img", "els => els.map(e => e.src).join()")
     assert after != before
     pg.screenshot(path=str(SCREENSHOTS / "app_dispersion_moved.png"), full_page=True)
+    ctx.close()
+    assert not errors
+
+
+def _text(status_html):
+    """What a browser shows of a status line: tags dropped, entities resolved."""
+    return html.unescape(re.sub(r"<[^>]+>", "", status_html))
+
+
+@pytest.mark.parametrize("name", list(EXPLORERS))
+def test_every_explorer_recomputes_what_the_package_computes(browser, app, name):
+    """Two key presses on the first slider; the page must show the package's status line for that value."""
+    ex = EXPLORERS[name][2]()
+    first = next(c for c in ex.controls.values() if isinstance(c, (W.FloatSlider, W.IntSlider)))
+    first.value = first.value + 2 * first.step
+    expected = _text(ex.status.value)[:60]
+    ctx, pg, outside, errors = _open(browser, app + f"/voila/render/{name}.ipynb")
+    pg.wait_for_selector(".widget-slider", timeout=60000)
+    pg.wait_for_function("() => [...document.images].some(i => i.naturalWidth > 300)", timeout=60000)
+    handle = pg.locator(".widget-slider").first.locator(".noUi-handle")
+    handle.focus()
+    handle.press("ArrowRight")
+    handle.press("ArrowRight")
+    pg.wait_for_function("t => document.body.innerText.replace(/\\s+/g, ' ').includes(t)",
+                         arg=re.sub(r"\s+", " ", expected), timeout=30000)
+    pg.screenshot(path=str(SCREENSHOTS / f"app_{name}_moved.png"), full_page=True)
+    ctx.close()
+    assert not errors
+
+
+def test_a_bad_value_typed_in_the_app_shows_a_message(browser, app):
+    ctx, pg, outside, errors = _open(browser, app + "/voila/render/experiment.ipynb")
+    pg.wait_for_selector(".widget-text input", timeout=60000)
+    box = pg.locator(".widget-text input").first
+    box.fill("fast")
+    box.press("Enter")
+    pg.wait_for_selector("text=Not drawn", timeout=30000)
+    assert pg.locator("text=Traceback").count() == 0
     ctx.close()
     assert not errors

@@ -117,7 +117,8 @@ def test_page_renders_offline_in_chromium(browser, server, page):
         "() => [...document.querySelectorAll('.cell_output img')]"
         ".filter(i => !i.alt && !i.closest('.jupyter-widgets')).map(i => i.src)"
     )
-    if page in ("book/preface.html", "book/dispersion.html", "exercises/dispersion.html", "book/claims.html"):
+    if page in ("book/preface.html", "book/dispersion.html", "book/sidewall_static.html", "exercises/dispersion.html",
+                "book/claims.html"):  # one page per part of the toc
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
         pg.screenshot(path=str(SCREENSHOTS / (page.replace("/", "_") + ".png")), full_page=True)
     ctx.close()
