@@ -312,6 +312,16 @@ def out_of_plane_wavenumbers(omega, sidewall, *, theta=None):
     return outgoing_root(np.sqrt(np.stack([-chi / 2 + root, -chi / 2 - root], axis=-1)))
 
 
+def _strip(omega, sidewall, theta, kx):
+    """The straightened strip across the sidewall: normal wavenumbers, complex B_s and N_y, length."""
+    w = _validate.frequency(omega, allow_zero=False)
+    t = _theta0(sidewall, theta)
+    k = _normal_wavenumber(out_of_plane_wavenumbers(w, sidewall, theta=t), kx)
+    B = complex_modulus(sidewall.bending_stiffness, sidewall.bending_loss_factor)
+    N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
+    return k, B, N, sidewall.length
+
+
 def out_of_plane_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact"):
     """Input and transfer stiffness K_Q, K_QT of the straightened sidewall in bending and tension [N/m^2].
 
@@ -340,13 +350,11 @@ def out_of_plane_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact")
         Force per unit length at the belt edge and at the hub per unit belt
         displacement, under ``exp(+i omega t)``; ``K_Q -> N_y / l_s`` statically.
     """
-    w = _validate.frequency(omega, allow_zero=False)
-    t = _theta0(sidewall, theta)
-    k = _normal_wavenumber(out_of_plane_wavenumbers(w, sidewall, theta=t), kx)
-    B = complex_modulus(sidewall.bending_stiffness, sidewall.bending_loss_factor)
-    N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
-    l = sidewall.length
+    if form == "exact":
+        K = out_of_plane_stiffness_matrix(omega, sidewall, theta=theta, kx=kx)
+        return K[..., 0, 0], K[..., 1, 0]
     if form == "paper":
+        k, B, N, l = _strip(omega, sidewall, theta, kx)
         k1, ke = k[..., 0], 1j * k[..., 1]  # k_2 = -i k_e
         chi = N / B
         a = np.exp(-2j * k1 * l)
@@ -354,10 +362,7 @@ def out_of_plane_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact")
                             - k1 * (ke**2 + chi) / (ke**2 + k1**2))
         KQT = -2 * B * 1j * k1 * ke**2 * np.exp(-1j * k1 * l) * (k1**2 + chi) / ((1 - a) * (ke**2 + k1**2))
         return KQ, KQT
-    if form != "exact":
-        raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
-    F = _strip_forces(k, B, N, l, kx, np.array([1.0, 0.0]))
-    return F[..., 0], -F[..., 1]
+    raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
 
 
 def _strip_forces(k, B, N, l, kx, ends):
@@ -387,12 +392,7 @@ def out_of_plane_stiffness_matrix(omega, sidewall, *, theta=None, kx=0.0):
     displacement of end j, the other end held: symmetric by reciprocity, even
     with damping. K_Q is entry (0, 0) and P2's K_QT entry (1, 0) (statically -N_y / l_s).
     """
-    w = _validate.frequency(omega, allow_zero=False)
-    t = _theta0(sidewall, theta)
-    k = _normal_wavenumber(out_of_plane_wavenumbers(w, sidewall, theta=t), kx)
-    B = complex_modulus(sidewall.bending_stiffness, sidewall.bending_loss_factor)
-    N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
-    l = sidewall.length
+    k, B, N, l = _strip(omega, sidewall, theta, kx)
     col0 = _strip_forces(k, B, N, l, kx, np.array([1.0, 0.0]))
     col1 = _strip_forces(k, B, N, l, kx, np.array([0.0, 1.0]))
     # the force put in at the hub end is +(Q + N w') there (the outward normal is -y at y = 0, +y at y = l)

@@ -84,24 +84,6 @@ def test_each_explorer_renders_with_labelled_controls(browser, app, name):
     assert not errors
 
 
-def test_moving_a_slider_recomputes_to_the_package_value(browser, app):
-    ctx, pg, outside, errors = _open(browser, app + "/voila/render/dispersion.ipynb")
-    pg.wait_for_selector(".widget-slider", timeout=60000)
-    pg.wait_for_function("() => [...document.images].some(i => i.naturalWidth > 300)", timeout=60000)
-    before = pg.eval_on_selector_all("img", "els => els.map(e => e.src).join()")
-    handle = pg.locator(".widget-slider").first.locator(".noUi-handle")
-    handle.focus()
-    for _ in range(3):  # three steps of 0.5 kN/m up from Table 1's 59.0
-        handle.press("ArrowRight")
-    expected = f"{59.0e3 + 3 * 0.5e3:.3g}"  # what the status line prints for the belt the package builds
-    pg.wait_for_function(f"() => document.body.innerText.includes('= {expected} N/m')", timeout=30000)
-    after = pg.eval_on_selector_all("img", "els => els.map(e => e.src).join()")
-    assert after != before
-    pg.screenshot(path=str(SCREENSHOTS / "app_dispersion_moved.png"), full_page=True)
-    ctx.close()
-    assert not errors
-
-
 def _text(status_html):
     """What a browser shows of a status line: tags dropped, entities resolved."""
     return html.unescape(re.sub(r"<[^>]+>", "", status_html))
@@ -117,12 +99,15 @@ def test_every_explorer_recomputes_what_the_package_computes(browser, app, name)
     ctx, pg, outside, errors = _open(browser, app + f"/voila/render/{name}.ipynb")
     pg.wait_for_selector(".widget-slider", timeout=60000)
     pg.wait_for_function("() => [...document.images].some(i => i.naturalWidth > 300)", timeout=60000)
+    before = pg.eval_on_selector_all("img", "els => els.map(e => e.src).join()")
     handle = pg.locator(".widget-slider").first.locator(".noUi-handle")
     handle.focus()
     handle.press("ArrowRight")
     handle.press("ArrowRight")
     pg.wait_for_function("t => document.body.innerText.replace(/\\s+/g, ' ').includes(t)",
                          arg=re.sub(r"\s+", " ", expected), timeout=30000)
+    # the figure is redrawn too (its message may arrive after the status line's)
+    pg.wait_for_function("b => [...document.images].map(e => e.src).join() !== b", arg=before, timeout=30000)
     pg.screenshot(path=str(SCREENSHOTS / f"app_{name}_moved.png"), full_page=True)
     ctx.close()
     assert not errors
