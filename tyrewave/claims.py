@@ -66,10 +66,6 @@ def _centre(f_lo, f_hi):
     return float(np.sqrt(f_lo * f_hi))
 
 
-def _lossless(belt=TABLE_1):
-    return replace(belt, bending_loss_factor=0.0, shear_loss_factor=0.0, tension_loss_factor=0.0)
-
-
 def _log_slope(f, belt, root=0):
     """d ln Re k / d ln omega of a root at f [Hz], by a centred difference of 1 %."""
     k = _belt.wavenumbers(_hz([f / 1.01, f * 1.01]), belt)[:, root].real

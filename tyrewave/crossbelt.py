@@ -154,7 +154,7 @@ def cut_on_frequencies(belt, m, *, sidewall_stiffness=0.0, form="exact", y_rotar
 
     from . import belt as _belt
 
-    lossless = _lossless(belt)
+    lossless = belt.lossless()
     ks = float(np.real(sidewall_stiffness))
 
     def const(f):
@@ -213,12 +213,6 @@ def cut_on_frequency_formula(belt, m):
     C = b.bending_stiffness_y * (1 + phi_y) * ky**4 + b.tension_y * ky**2
     w2 = C / Bq if A == 0 else (Bq - np.sqrt(Bq**2 - 4 * A * C)) / (2 * A)
     return float(np.sqrt(w2) / (2 * np.pi))
-
-
-def _lossless(belt):
-    from dataclasses import replace
-
-    return replace(belt, bending_loss_factor=0.0, shear_loss_factor=0.0, tension_loss_factor=0.0)
 
 
 def modal_mobility(omega, belt, m, x=0.0, *, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):

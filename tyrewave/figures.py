@@ -468,7 +468,7 @@ def p1_fig3(belt=TABLE_1, n=241):
     x is in wavelengths; w is normalised to 1, beta to the slope scale
     ``k |w|`` so that beta = dw/dx (no shear) reads as equal curves.
     """
-    lossless = replace(belt, bending_loss_factor=0.0, shear_loss_factor=0.0, tension_loss_factor=0.0)
+    lossless = belt.lossless()
     x = np.linspace(0.0, 2.0, n)
     curves = []
     for i, (title, tension, fq, root) in enumerate(FIG3_WAVES):

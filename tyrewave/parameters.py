@@ -68,6 +68,10 @@ class Belt:
             if f.name not in positive and f.name not in ("shear_stiffness", "shear_stiffness_y"):
                 _check(f.name, getattr(self, f.name), low_open=False)
 
+    def lossless(self):
+        """The same belt with all three loss factors zero."""
+        return replace(self, bending_loss_factor=0.0, shear_loss_factor=0.0, tension_loss_factor=0.0)
+
 
 def belt_tension_from_pressure(pressure, radius):
     """Belt tension per width from the inflation pressure, P1 eq. (21).

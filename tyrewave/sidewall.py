@@ -460,13 +460,18 @@ def transfer_contributions(omega, sidewall, *, theta=None, kx=0.0):
     """
     w = _validate.frequency(omega, allow_zero=False)
     t = _theta0(sidewall, theta)
+    _, KQT = _tension_strip(w, sidewall, t, kx)
+    _, KNT = longitudinal_stiffness(w, sidewall, kx=kx)
+    return -KQT * np.sin(t) ** 2, KNT * np.cos(t) ** 2
+
+
+def _tension_strip(w, sidewall, t, kx):
+    """K_Q, K_QT of the strip across the sidewall in the tension limit (54), with the oblique k' of (60)."""
     from .conventions import outgoing_root
 
     N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
     kt = _normal_wavenumber(outgoing_root(w * np.sqrt(sidewall.mass_per_area / N)), kx)
-    _, KQT = _line_stiffness(w, sidewall.mass_per_area, kt, sidewall.length)
-    _, KNT = longitudinal_stiffness(w, sidewall, kx=kx)
-    return -KQT * np.sin(t) ** 2, KNT * np.cos(t) ** 2
+    return _line_stiffness(w, sidewall.mass_per_area, kt, sidewall.length)
 
 
 def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", bending=True):
@@ -487,10 +492,6 @@ def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", ben
     if bending:
         KQ, KQT = out_of_plane_stiffness(w, sidewall, theta=t, kx=kx, form=form)
     else:
-        from .conventions import outgoing_root
-
-        N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
-        kt = _normal_wavenumber(outgoing_root(w * np.sqrt(sidewall.mass_per_area / N)), kx)
-        KQ, KQT = _line_stiffness(w, sidewall.mass_per_area, kt, sidewall.length)
+        KQ, KQT = _tension_strip(w, sidewall, t, kx)
     s2, c2 = np.sin(t) ** 2, np.cos(t) ** 2
     return KQ * s2 + KN * c2, -KQT * s2 + KNT * c2
