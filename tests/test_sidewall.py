@@ -254,7 +254,20 @@ def test_straight_stiffness_combines_the_two_paths():
     KN, KNT = sw.longitudinal_stiffness(W, S)
     KQ, KQT = sw.out_of_plane_stiffness(W, S)
     assert_allclose(Kin, KQ * np.sin(t0) ** 2 + KN * np.cos(t0) ** 2)
-    assert_allclose(Ktr, -KQT * np.sin(t0) ** 2 + KNT * np.cos(t0) ** 2)
+    assert_allclose(Ktr, -(KQT * np.sin(t0) ** 2 + KNT * np.cos(t0) ** 2))
+
+
+def test_both_paths_push_the_hub_the_same_way_statically():
+    """Near 0 Hz the strip is a tensioned string plus a rod: F_T / w = N/l sin^2 + E t / l cos^2 > 0."""
+    t0 = sw.equilibrium_angle(S)
+    lossless = replace(S, bending_loss_factor=0.0)
+    w = 2 * np.pi * 0.01
+    _, Ktr = sw.straight_stiffness(w, lossless, bending=False)
+    N = sw.sidewall_tension(t0, lossless)
+    expected = N / S.length * np.sin(t0) ** 2 + S.modulus * S.thickness / S.length * np.cos(t0) ** 2
+    assert_allclose(Ktr.real, expected, rtol=1e-4)
+    tension, longitudinal = sw.transfer_contributions(w, lossless)
+    assert tension.real > 0 and longitudinal.real > 0
 
 
 def test_regime_frequency_is_where_tension_and_bending_wavenumbers_meet():

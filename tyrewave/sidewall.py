@@ -316,7 +316,7 @@ def _strip(omega, sidewall, theta, kx):
     """The straightened strip across the sidewall: normal wavenumbers, complex B_s and N_y, length."""
     w = _validate.frequency(omega, allow_zero=False)
     t = _theta0(sidewall, theta)
-    k = _normal_wavenumber(out_of_plane_wavenumbers(w, sidewall, theta=t), kx)
+    k = _normal_wavenumber(out_of_plane_wavenumbers(w, sidewall, theta=t), np.asarray(kx)[..., None])
     B = complex_modulus(sidewall.bending_stiffness, sidewall.bending_loss_factor)
     N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
     return k, B, N, sidewall.length
@@ -381,7 +381,8 @@ def _strip_forces(k, B, N, l, kx, ends):
     rhs = np.zeros(rows.shape[:-1], dtype=complex)
     rhs[..., 0], rhs[..., 2] = ends
     c = np.linalg.solve(rows, rhs[..., None])[..., 0]
-    force = lambda y: np.sum(c * (B * (s**3 - kx**2 * s) - N * s) * E(y), axis=-1)
+    kx2 = np.asarray(kx)[..., None] ** 2  # kx may vary with frequency (a belt wave's wavenumber)
+    force = lambda y: np.sum(c * (B * (s**3 - kx2 * s) - N * s) * E(y), axis=-1)
     return np.stack([force(0.0), force(l)], axis=-1)
 
 
@@ -450,9 +451,11 @@ def regime_frequency(sidewall, *, theta=None):
 
 
 def transfer_contributions(omega, sidewall, *, theta=None, kx=0.0):
-    """The two terms of the transfer stiffness (58) [N/m^2]: tension ``-K_QT sin^2`` and longitudinal ``K_NT cos^2``.
+    """The two terms of the transfer stiffness (58) [N/m^2]: tension ``-K_QT sin^2`` and longitudinal ``-K_NT cos^2``.
 
-    The out-of-plane part in the tension limit (54), as in P2 (57)-(58) and Figure 12.
+    The out-of-plane part in the tension limit (54), as in P2 (57)-(58) and
+    Figure 12; each is the force the path delivers to the hub per unit belt
+    displacement (statically ``N_y / l_s sin^2`` and ``E_s t_s / l_s cos^2``).
 
     Returns
     -------
@@ -462,7 +465,7 @@ def transfer_contributions(omega, sidewall, *, theta=None, kx=0.0):
     t = _theta0(sidewall, theta)
     _, KQT = _tension_strip(w, sidewall, t, kx)
     _, KNT = longitudinal_stiffness(w, sidewall, kx=kx)
-    return -KQT * np.sin(t) ** 2, KNT * np.cos(t) ** 2
+    return -KQT * np.sin(t) ** 2, -KNT * np.cos(t) ** 2
 
 
 def _tension_strip(w, sidewall, t, kx):
@@ -478,13 +481,41 @@ def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", ben
     """Input and transfer dynamic stiffness above the ring frequency, P2 (34)-(35), (57)-(58), (62) [N/m^2].
 
     ``F / w = K_Q sin^2 theta_0 + K_N cos^2 theta_0`` and
-    ``F_T / w = -K_QT sin^2 theta_0 + K_NT cos^2 theta_0``. With ``bending=False``
+    ``F_T / w = -(K_QT sin^2 theta_0 + K_NT cos^2 theta_0)``. With ``bending=False``
     the out-of-plane part is the tension limit (54), which makes these (57)-(58)
     and, with ``kx`` above k_L, (62).
+
+    Both paths are the same straight strip, inclined at theta_0 at the belt and
+    at the hub alike, so a radial belt displacement reaches the hub through
+    both with the same sign: statically ``F_T / w = N_y / l_s sin^2 + E_s t_s /
+    l_s cos^2``. P2 (58) prints ``-K_QT sin^2 + K_NT cos^2``, which with one
+    sign convention for K_QT and K_NT sets the two against each other; its
+    minus sign belongs to the K_QT of (53), whose (48) drops the minus sign of
+    P1 (27) (see the errata).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``> 0``.
+    sidewall : Sidewall
+    theta : float, optional
+        Sidewall angle [rad]; theta_0 by default.
+    kx : array_like
+        Wavenumber of the belt motion along the tyre [rad/m], real, scalar or
+        broadcastable with omega: 0 under a pad (the belt moves in phase), a
+        belt wave's wavenumber elsewhere (P2 (59)-(62)).
+    form : {"exact", "paper"}
+        Of the out-of-plane part, see :func:`out_of_plane_stiffness`.
+    bending : bool
+        Keep the strip's bending (False: the tension limit (54) of (57)-(58)).
 
     Returns
     -------
     K_input, K_transfer : ndarray of complex
+        Force put into the sidewall at the belt edge, and force delivered to
+        the hub, per unit radial belt displacement, per unit length [N/m^2],
+        under ``exp(+i omega t)``. The strip is symmetric, so the hub end's own
+        stiffness equals K_input.
     """
     w = _validate.frequency(omega, allow_zero=False)
     t = _theta0(sidewall, theta)
@@ -494,4 +525,4 @@ def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", ben
     else:
         KQ, KQT = _tension_strip(w, sidewall, t, kx)
     s2, c2 = np.sin(t) ** 2, np.cos(t) ** 2
-    return KQ * s2 + KN * c2, -KQT * s2 + KNT * c2
+    return KQ * s2 + KN * c2, -(KQT * s2 + KNT * c2)

@@ -1,0 +1,253 @@
+"""The belt on its sidewalls, attenuation around it and force at the hub, P2 sections 4-5."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+from numpy.testing import assert_allclose
+from scipy.integrate import quad
+
+from tyrewave import BAR, TABLE_1, belt, coupled, sidewall as sw
+from tyrewave.parameters import SIDEWALL_TABLE_1
+
+S = SIDEWALL_TABLE_1
+F = np.geomspace(10.0, 5000.0, 300)
+W = 2 * np.pi * F
+MODES = (0, 2, 4, 6)
+LOSSLESS_BELT = TABLE_1.lossless()
+LOSSLESS_SIDEWALL = replace(S, bending_loss_factor=0.0, tension_loss_factor=0.0)
+#: A sidewall that is nearly not there: no pressure, a vanishing bending stiffness, modulus and mass.
+GHOST = replace(S, pressure=0.0, bending_stiffness=1e-12, modulus=1e-6, density=1e-12)
+
+
+# -- reductions ------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("m", MODES)
+@pytest.mark.parametrize("model", coupled.MODELS)
+def test_no_sidewall_is_the_belt_of_p1(m, model):
+    """K_s -> 0 gives P1's roots and mobilities, with either sidewall model."""
+    k = coupled.wavenumbers(W, TABLE_1, GHOST, m=m, model=model)
+    assert np.max(np.abs(coupled.sidewall_stiffness(W, TABLE_1, GHOST, m=m, model=model))) < 1e-3
+    assert_allclose(k, belt.wavenumbers(W, TABLE_1, m=m), rtol=1e-6)
+    assert_allclose(coupled.input_mobility(W, TABLE_1, GHOST, m=m, model=model),
+                    coupled._crossbelt.modal_mobility(W, TABLE_1, m), rtol=1e-6)
+
+
+def test_winkler_limit_below_the_resonance():
+    """Far below the belt/sidewall resonance the belt is a tensioned beam on springs 2 K_s(0) / b.
+
+    Checked against the static line stiffness of a tensioned Euler beam on a Winkler
+    foundation, from the Fourier integral w(0) = (1 / pi) int_0^inf dk / (B k^4 + N k^2 + K).
+    """
+    b = replace(TABLE_1, shear_stiffness=np.inf, rotary_inertia=0.0).lossless()
+    s = LOSSLESS_SIDEWALL
+    K = 2 * sw.dynamic_stiffness(0.0, s).real / b.width
+    compliance = quad(lambda k: 1 / (b.bending_stiffness * k**4 + b.tension * k**2 + K), 0, np.inf)[0] / np.pi
+    w = 2 * np.pi * 1.0
+    Y = coupled.input_mobility(w, b, s, model="below")
+    assert_allclose(Y, 1j * w * compliance, rtol=1e-4)
+    assert coupled.local_stiffness(b, s)["belt"] == pytest.approx(b.width / compliance, rel=1e-4)
+
+
+def test_equation_64_is_the_cut_on_with_a_massless_sidewall():
+    """k = 0 is a root where 2 K_s / b = omega^2 mu_x: (64), once the sidewall lends no mass."""
+    light = replace(LOSSLESS_SIDEWALL, density=1e-9)
+    assert coupled.belt_sidewall_resonance(TABLE_1, light) == pytest.approx(
+        coupled.winkler_resonance(TABLE_1, light), rel=1e-6)
+
+
+def test_the_sidewall_mass_lowers_the_resonance():
+    """With (27) the arcs add their dynamic mass per length to the belt's b mu_x on each side."""
+    t0 = sw.equilibrium_angle(S)
+    K0, m_dyn = sw.dynamic_stiffness(0.0, LOSSLESS_SIDEWALL).real, sw.dynamic_mass(t0, S)
+    expected = np.sqrt(2 * K0 / (TABLE_1.width * TABLE_1.mass_per_area + 2 * m_dyn)) / (2 * np.pi)
+    f = coupled.belt_sidewall_resonance(TABLE_1, S)
+    assert f == pytest.approx(expected, rel=1e-6)
+    assert f < coupled.winkler_resonance(TABLE_1, S)
+
+
+@pytest.mark.parametrize("m", (2, 4, 6))
+def test_cut_on_of_higher_modes_is_a_root(m):
+    """Each cut-on is a zero of the lossless constant term with K_s taken at k_x = 0."""
+    f = coupled.cut_on_frequencies(TABLE_1, S, m)
+    assert f.size and np.all(np.diff(f) > 0)
+    w = 2 * np.pi * f[0]
+    Ks = coupled.sidewall_stiffness(w, LOSSLESS_BELT, LOSSLESS_SIDEWALL, m=m, kx=0.0).real
+    c = belt.dispersion_coefficients(w, LOSSLESS_BELT, m=m, sidewall_stiffness=Ks)[2]
+    c_free = belt.dispersion_coefficients(w, LOSSLESS_BELT, m=m)[2]
+    assert abs(c) < 1e-8 * abs(c_free)
+
+
+# -- the sidewall seen by the belt ----------------------------------------------------------------
+
+
+def test_switch_is_below_then_above_the_ring_frequency():
+    f_r = sw.ring_frequency(S)
+    Ks = coupled.sidewall_stiffness(W, TABLE_1, S)
+    below = F < f_r
+    assert_allclose(Ks[below], coupled.sidewall_stiffness(W[below], TABLE_1, S, model="below"))
+    assert_allclose(Ks[~below], coupled.sidewall_stiffness(W[~below], TABLE_1, S, model="above"))
+    lo, hi = coupled.gap_frequencies(S)
+    assert lo < hi == pytest.approx(f_r)
+
+
+@pytest.mark.parametrize("m", MODES)
+def test_the_fixed_point_is_self_consistent(m):
+    """Above the ring frequency K_s is the straight sidewall at k_x = Re k_1 of the belt on that K_s."""
+    w = W[F > 400]
+    Ks = coupled.sidewall_stiffness(w, TABLE_1, S, m=m, model="above")
+    k1 = belt.wavenumbers(w, TABLE_1, m=m, sidewall_stiffness=Ks)[:, 0]
+    assert_allclose(Ks, sw.straight_stiffness(w, S, kx=k1.real)[0], rtol=1e-8)
+
+
+def test_a_fixed_belt_wave_speed_is_p2s_choice():
+    w = W[F > 400]
+    Ks = coupled.sidewall_stiffness(w, TABLE_1, S, model="above", belt_wave_speed=100.0, bending=False)
+    assert_allclose(Ks, sw.straight_stiffness(w, S, kx=w / 100.0, bending=False)[0])
+
+
+def test_gap_lower_edge_is_the_first_across_sidewall_resonance():
+    lo, _ = coupled.gap_frequencies(S)
+    k1 = sw.out_of_plane_wavenumbers(2 * np.pi * lo, LOSSLESS_SIDEWALL)[0].real
+    assert k1 * S.length == pytest.approx(np.pi)
+    # a tension-only sidewall: the string's first mode c_t / (2 l_s)
+    string = replace(S, bending_stiffness=1e-9)
+    c_t = np.sqrt(sw.sidewall_tension(sw.equilibrium_angle(S), S) / S.mass_per_area)
+    assert coupled.gap_frequencies(string)[0] == pytest.approx(c_t / (2 * S.length), rel=1e-4)
+
+
+# -- passivity and decay ----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("pressure_bar", (0.0, 1.0, 2.0, 3.0))
+@pytest.mark.parametrize("m", MODES)
+def test_every_input_mobility_is_passive(pressure_bar, m):
+    b, s = coupled.at_pressure(TABLE_1, S, pressure_bar * BAR)
+    Ks = coupled.sidewall_stiffness(W, b, s, m=m)
+    assert np.all(Ks.imag >= 0)
+    assert np.all(coupled.input_mobility(W, b, s, m=m).real >= 0)
+    assert np.all(coupled.wavenumbers(W, b, s, m=m).imag <= 1e-12)
+
+
+@settings(max_examples=40, deadline=None)
+@given(p=st.floats(0.0, 3.5), length=st.floats(0.06, 0.14), width=st.floats(0.1, 0.25),
+       eta=st.floats(0.02, 0.3), f=st.floats(5.0, 5000.0))
+def test_any_tyre_absorbs_power(p, length, width, eta, f):
+    b, s = coupled.at_pressure(replace(TABLE_1, width=width), replace(S, length=length, width=width,
+                                                                      bending_loss_factor=eta), p * BAR)
+    w = 2 * np.pi * np.array([f, 1.05 * f])
+    assert np.all(coupled.input_mobility(w, b, s).real >= 0)
+    assert np.all(np.abs(coupled.attenuation(w, b, s)) <= 1.0 + 1e-9)
+
+
+# -- attenuation around the belt --------------------------------------------------------------------
+
+
+def test_attenuation_limits():
+    """1 beside the force, tiny below the resonance (no wave propagates), decays with distance above it."""
+    assert_allclose(coupled.attenuation(W, TABLE_1, S, distance=0.0), 1.0)
+    f0 = coupled.belt_sidewall_resonance(TABLE_1, S)
+    low = F < f0 / 2
+    assert np.all(np.abs(coupled.attenuation(W[low], TABLE_1, S)) < 1e-4)
+    high = (F > 2 * f0) & (F < sw.ring_frequency(S))
+    near, far = (np.abs(coupled.attenuation(W[high], TABLE_1, S, distance=x)) for x in (0.3, 0.9))
+    assert np.all(far < near)
+
+
+def test_attenuation_is_the_travelling_wave_when_damping_is_light():
+    """Well above cut-on with little damping the far side sees root 1: |a3/a2| -> |V_1| / |V_1 + V_2|."""
+    b = replace(TABLE_1, bending_loss_factor=1e-4, shear_loss_factor=1e-4, tension_loss_factor=1e-4)
+    s = replace(S, bending_loss_factor=1e-4)
+    w = 2 * np.pi * np.array([250.0, 300.0])
+    Ks = coupled.sidewall_stiffness(w, b, s)
+    k, V = belt.line_force_waves(w, b, sidewall_stiffness=Ks)
+    a = coupled.attenuation(w, b, s)
+    assert_allclose(np.abs(a), np.abs(V[:, 0]) / np.abs(V.sum(axis=1)), rtol=2e-2)
+
+
+def test_pressure_acts_on_belt_and_sidewall():
+    b, s = coupled.at_pressure(TABLE_1, S, 2 * BAR)
+    assert b.tension == pytest.approx(2 * BAR * TABLE_1.radius)
+    assert b.tension_y == pytest.approx(sw.sidewall_tension(sw.equilibrium_angle(S), s))
+    b0, s0 = coupled.at_pressure(TABLE_1, S, 0.0)
+    assert b0.tension == 0 and b0.tension_y == 0 and s0.pressure == 0
+    K = [sw.dynamic_stiffness(0.0, coupled.at_pressure(TABLE_1, S, p * BAR)[1]).real for p in (0, 1, 2, 3)]
+    assert np.all(np.diff(K) > 0)
+
+
+# -- the hub -----------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("model", coupled.MODELS)
+def test_equation_66_is_the_two_mass_model(model):
+    """Pad and hub masses on the sidewall two-port, solved directly: w_4 / w_1 is (66)."""
+    w = W if model != "above" else W[F > 400]
+    mp, M = 0.66, coupled.HUB_MASS
+    K_in, K_T, K_hub = coupled.pad_stiffness(w, S, model=model)
+    A = np.zeros(w.shape + (2, 2), complex)
+    A[:, 0, 0], A[:, 0, 1] = K_in - w**2 * mp, -K_T
+    A[:, 1, 0], A[:, 1, 1] = -K_T, K_hub - w**2 * M
+    x = np.linalg.solve(A, np.stack([np.ones_like(w), np.zeros_like(w)], -1)[..., None])[..., 0]
+    assert_allclose(coupled.hub_acceleration_ratio(w, S, model=model), x[:, 1] / x[:, 0], rtol=1e-10)
+
+
+def test_straight_two_port_is_reciprocal_and_symmetric():
+    """Above the ring frequency the hub end's stiffness is the belt end's: the 2 x 2 strip matrix."""
+    w = W[F > 400]
+    Km = sw.out_of_plane_stiffness_matrix(w, S)
+    assert_allclose(Km[:, 0, 1], Km[:, 1, 0], rtol=1e-8)
+    assert_allclose(Km[:, 1, 1], Km[:, 0, 0], rtol=1e-8)
+
+
+def test_hub_follows_the_pad_at_low_frequency_and_hops():
+    assert abs(coupled.hub_acceleration_ratio(2 * np.pi * 0.1, S)) == pytest.approx(1.0, rel=1e-3)
+    f_hop = coupled.wheel_hop_frequency(LOSSLESS_SIDEWALL)
+    f = np.geomspace(5, 100, 2001)
+    r = np.abs(coupled.hub_acceleration_ratio(2 * np.pi * f, LOSSLESS_SIDEWALL))
+    assert f[np.argmax(r)] == pytest.approx(f_hop, rel=2e-3)
+    heavy = np.abs(coupled.hub_acceleration_ratio(2 * np.pi * 200.0, S, hub_mass=1e6))
+    assert heavy < 1e-4
+
+
+def test_input_accelerance_limits():
+    """Low frequency: omega^2 over the belt's local stiffness; high frequency: bounded by the pad mass."""
+    w = 2 * np.pi * 1.0
+    A = coupled.input_accelerance(w, TABLE_1, S)
+    assert_allclose(np.real(-w**2 / A), coupled.local_stiffness(TABLE_1, S)["belt"], rtol=1e-3)
+    heavy = coupled.input_accelerance(2 * np.pi * 1000.0, TABLE_1, S, pad_mass=1e3)  # mass law
+    extra = 1e3 - TABLE_1.mass_per_area * TABLE_1.width * coupled.PAD_DIAMETER
+    assert_allclose(heavy, 1 / extra, rtol=1e-3)
+
+
+# -- bad input ---------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda: coupled.at_pressure(TABLE_1, S, -1.0), "pressure"),
+    (lambda: coupled.at_pressure(TABLE_1, S, np.nan), "pressure"),
+    (lambda: coupled.sidewall_stiffness(W, TABLE_1, S, model="middle"), "model"),
+    (lambda: coupled.sidewall_stiffness(W, TABLE_1, S, belt_wave_speed=0.0), "belt_wave_speed"),
+    (lambda: coupled.sidewall_stiffness(0.0, TABLE_1, S, model="above"), "omega"),
+    (lambda: coupled.input_mobility(np.nan, TABLE_1, S), "omega"),
+    (lambda: coupled.input_mobility(W, TABLE_1, S, m=-2), "m"),
+    (lambda: coupled.attenuation(0.0, TABLE_1, S), "omega"),
+    (lambda: coupled.attenuation(W, TABLE_1, S, distance=np.inf), "x"),
+    (lambda: coupled.pad_stiffness(W, S, pad_diameter=0.0), "pad_diameter"),
+    (lambda: coupled.hub_acceleration_ratio(W, S, hub_mass=-30.0), "hub_mass"),
+    (lambda: coupled.wheel_hop_frequency(S, hub_mass=np.nan), "hub_mass"),
+    (lambda: coupled.input_accelerance(W, TABLE_1, S, pad_mass=-1.0), "pad_mass"),
+])
+def test_bad_input_is_named(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_shapes_follow_omega():
+    w = W.reshape(20, 15)
+    assert coupled.sidewall_stiffness(w, TABLE_1, S).shape == w.shape
+    assert coupled.wavenumbers(w, TABLE_1, S).shape == w.shape + (2,)
+    assert coupled.input_mobility(w, TABLE_1, S).shape == w.shape
+    assert np.shape(coupled.hub_acceleration_ratio(2 * np.pi * 50.0, S)) == ()
+    assert np.shape(coupled.sidewall_stiffness(2 * np.pi * 500.0, TABLE_1, S)) == ()

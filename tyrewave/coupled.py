@@ -1,0 +1,458 @@
+"""The belt on its sidewalls, attenuation around it and force at the hub, P2 sections 4-5.
+
+The belt of P1 (:mod:`tyrewave.belt`, :mod:`tyrewave.crossbelt`) is given the
+sidewall of P2 (:mod:`tyrewave.sidewall`) as its foundation: K_s, the dynamic
+stiffness per unit length of ONE sidewall [N/m^2], now a function of frequency
+and, above the sidewall's ring frequency, of the wavenumber of the belt motion
+it carries. Time convention as everywhere in the package: ``exp(+i omega t)``,
+waves ``exp(-i k x)``, so a passive K_s has ``Im K_s >= 0`` and a damped wave
+``Im k <= 0`` (:mod:`tyrewave.conventions`).
+
+Two sidewall models, and the switch between them (``model``):
+
+* ``"below"``: the curved, inextensible membrane of P2 section 2, (27): the
+  pressure and bending stiffness less omega^2 times the mass the bulging arcs
+  lend the belt edge. It does not depend on the belt's wavenumber.
+* ``"above"``: the straightened sidewall of P2 section 3, (34)-(35) with the
+  oblique waves (59)-(62): the belt wave ``exp(-i k_x x)`` drives the sidewall
+  with the trace wavenumber k_x. For a wave of the belt, k_x is that wave's own
+  wavenumber, which depends on K_s: the pair is solved as a fixed point
+  (k_x -> K_s(k_x) -> root 1 of the belt with that K_s -> k_x), which
+  converges in a few steps because the sidewall changes the belt's wavenumber
+  by at most some ten per cent. ``belt_wave_speed`` replaces the fixed point
+  by P2's own choice k_x = omega / c_x (c_x = 100 m/s in its Figures 14, 15).
+* ``"switch"`` (default): "below" up to the ring frequency (28), "above"
+  from it, as P2 does. Neither holds between the first across-sidewall
+  resonance (about 200 Hz, :func:`gap_frequencies`) and the ring frequency,
+  where bending waves cross the curved sidewall (P2 section 1); the switch
+  shows as a jump in K_s at the ring frequency, and the figures shade the band.
+
+The fixed point uses the trace wavenumber Re k of the belt's root 1 (its
+travelling wave; the slow decay along the belt is not carried into the
+sidewall, which keeps K_s passive) and lets root 2, the near field, see the
+same K_s: a polynomial dispersion relation per frequency, as in P1.
+
+Under a pad the belt moves in phase over the pad's length (k_x = 0): the
+sidewalls there are a two-port between the belt and the hub (:func:`pad_stiffness`),
+which gives the hub's acceleration (P2 (65)-(66)).
+"""
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from . import _validate
+from . import belt as _belt
+from . import crossbelt as _crossbelt
+from . import sidewall as _sidewall
+from .parameters import belt_tension_from_pressure
+
+__all__ = [
+    "MODELS", "HUB_MASS", "PAD_DIAMETER", "PAD_MASS", "Options", "at_pressure", "sidewall_stiffness",
+    "wavenumbers", "input_mobility", "transfer_mobility", "winkler_resonance", "cut_on_frequencies",
+    "belt_sidewall_resonance", "gap_frequencies", "attenuation", "pad_stiffness", "hub_acceleration_ratio",
+    "wheel_hop_frequency", "input_accelerance", "local_stiffness",
+]
+
+MODELS = ("switch", "below", "above")
+
+#: The test rig of P2 section 5: central hub mass [kg], pad diameter [m], and
+#: the mass of "the honeycomb pad and the belt with immediate contact" [kg].
+HUB_MASS = 30.0
+PAD_DIAMETER = 0.15
+PAD_MASS = 0.66
+
+#: Fixed-point tolerance on the belt wavenumber (relative) and its iteration limit.
+_TOL, _MAX_ITER = 1e-10, 200
+
+
+@dataclass(frozen=True, kw_only=True)
+class Options:
+    """How the sidewall enters the belt: the keyword arguments every function here accepts.
+
+    model : {"switch", "below", "above"}
+        The sidewall model (module docstring).
+    belt_wave_speed : float or None
+        None: k_x self-consistent with the belt's own wave; a speed c_x [m/s]:
+        k_x = omega / c_x, P2's choice for Figures 14 and 15.
+    bending : bool
+        Above the ring frequency keep the sidewall's bending (the pinned strip
+        solved exactly); False is P2's tension limit (54), i.e. (57) and (62),
+        which needs a pressure above zero.
+    """
+
+    model: str = "switch"
+    belt_wave_speed: float = None
+    bending: bool = True
+
+    def __post_init__(self):
+        if self.model not in MODELS:
+            raise ValueError(f"model must be one of {MODELS}, got {self.model!r}")
+        c = self.belt_wave_speed
+        if c is not None and not (np.isfinite(c) and c > 0):
+            raise ValueError(f"belt_wave_speed must be a positive, finite speed [m/s] or None, got {c!r}")
+
+
+def at_pressure(belt, sidewall, pressure):
+    """The belt and sidewall inflated to ``pressure`` [Pa]: pressure acts on both alike.
+
+    The belt's tension N_x = P R (P1 (21)); its cross-belt tension N_y is the
+    sidewall's membrane tension P l_s / (2 theta_0) (P2 (2), (56)), which is
+    what pulls on the belt edges; the sidewall's pressure stiffness (17) and
+    tension across it follow from its ``pressure``. The geometry (theta_0) does
+    not change with pressure. At 2 bar this gives N_x = 6.0e4 N/m (Table 1:
+    5.9e4) and N_y = 1.86e4 N/m (the preset: 2.0e4).
+    """
+    p = float(pressure)
+    if not np.isfinite(p) or p < 0:
+        raise ValueError(f"pressure must be a finite gauge pressure >= 0 [Pa], got {pressure!r}")
+    s = replace(sidewall, pressure=p)
+    t0 = _sidewall.equilibrium_angle(s)
+    b = replace(belt, tension=float(belt_tension_from_pressure(p, belt.radius)),
+                tension_y=float(_sidewall.sidewall_tension(t0, s)))
+    return b, s
+
+
+def _options(options):
+    return options if isinstance(options, Options) else Options(**options)
+
+
+def _above(w, belt, sidewall, m, opt, kx=None):
+    """K_s above the ring frequency on the angular frequencies w (> 0), and the k_x it was taken at.
+
+    Without a given k_x or belt wave speed, k_x solves ``h(q) = Re k_1(omega; K_s(omega, q)) - q = 0``
+    per frequency by the secant method from the free belt's wave (plain substitution can fall into a
+    two-cycle near a mode's cut-on, where root 1 turns from evanescent to travelling).
+    """
+    def straight(q):
+        Ks = _sidewall.straight_stiffness(w, sidewall, kx=q, bending=opt.bending)[0]
+        # a lossless sidewall: clear the round-off in Im K_s (it must not look active)
+        return np.where((Ks.imag < 0) & (Ks.imag > -1e-9 * np.abs(Ks)), Ks.real + 0j, Ks)
+
+    if kx is not None:
+        return straight(kx), np.broadcast_to(kx, w.shape)
+    if opt.belt_wave_speed is not None:
+        kx = w / opt.belt_wave_speed
+        return straight(kx), kx
+    G = lambda q: _belt.wavenumbers(w, belt, m=m, sidewall_stiffness=straight(q))[..., 0].real
+    k_free = _belt.wavenumbers(w, belt, m=m)[..., 0]  # the free belt's wave to start from
+    q_old = k_free.real
+    scale = np.abs(k_free)  # converged when the residual is small beside the free wave's |k|
+    h_old = G(q_old) - q_old
+    q = np.maximum(q_old + h_old, 0.0)
+    for _ in range(_MAX_ITER):
+        h = G(q) - q
+        if np.all(np.abs(h) <= _TOL * np.maximum(scale, q)):
+            return straight(q), q
+        with np.errstate(divide="ignore", invalid="ignore"):
+            slope = (h - h_old) / (q - q_old)
+        secant = np.isfinite(slope) & (slope < 0)
+        step = np.where(secant, -h / np.where(secant, slope, 1.0), 0.5 * h)
+        q_old, h_old = q, h
+        q = np.maximum(q + step, 0.0)
+    raise RuntimeError(f"the belt wavenumber and the sidewall stiffness did not converge "
+                       f"(largest residual {np.max(np.abs(h) / scale):.2g})")
+
+
+def _solve(omega, belt, sidewall, m, opt, *, kx=None):
+    """K_s on omega under the options, and a mask of the frequencies on the "above" model."""
+    w = _validate.frequency(omega)
+    m = _validate.mode_order(m)
+    f_ring = _sidewall.ring_frequency(sidewall)
+    if opt.model == "below":
+        above = np.zeros(w.shape, dtype=bool)
+    elif opt.model == "above":
+        w = _validate.frequency(omega, allow_zero=False)
+        above = np.ones(w.shape, dtype=bool)
+    else:
+        above = w >= 2 * np.pi * f_ring
+    Ks = np.empty(w.shape, dtype=complex)
+    Ks[~above] = _sidewall.dynamic_stiffness(w[~above], sidewall)
+    if np.any(above):
+        k = None if kx is None else np.broadcast_to(kx, w.shape)[above]
+        Ks[above] = _above(w[above], belt, sidewall, m, opt, kx=k)[0]
+    return Ks, above
+
+
+def sidewall_stiffness(omega, belt, sidewall, *, m=0, kx=None, **options):
+    """The dynamic stiffness K_s of one sidewall that mode m of the belt sees, P2 (27), (34), (62) [N/m^2].
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``>= 0`` (``> 0`` with ``model="above"``).
+    belt : Belt
+        The belt of P1 whose wave drives the sidewall above its ring frequency.
+    sidewall : Sidewall
+    m : int
+        Cross-belt mode order of the belt wave (its wavenumber is k_x).
+    kx : array_like, optional
+        The wavenumber along the belt at which to take the sidewall above its
+        ring frequency [rad/m], real (0: the belt moving in phase, as under a
+        pad or at a cut-on); by default the belt wave's own (see :class:`Options`).
+    **options
+        ``model``, ``belt_wave_speed``, ``bending``: see :class:`Options`.
+
+    Returns
+    -------
+    ndarray of complex, shape of omega
+        K_s per unit length of belt for one sidewall, ``Im K_s >= 0`` (passive).
+    """
+    if kx is not None:
+        kx = _validate.position(kx)
+    return _solve(omega, belt, sidewall, m, _options(options), kx=kx)[0]
+
+
+def wavenumbers(omega, belt, sidewall, *, m=0, **options):
+    """Root 1 and root 2 of mode m of the belt on its sidewalls (P2 Figure 17) [rad/m].
+
+    :func:`tyrewave.belt.wavenumbers` with K_s of :func:`sidewall_stiffness`;
+    shape ``omega.shape + (2,)``, ``Im k <= 0`` under ``exp(+i omega t)``.
+    """
+    Ks = sidewall_stiffness(omega, belt, sidewall, m=m, **options)
+    return _belt.wavenumbers(omega, belt, m=m, sidewall_stiffness=Ks)
+
+
+def transfer_mobility(omega, belt, sidewall, x, *, m=0, **options):
+    """Modal mobility ``b w_dot_m(x) / F_0`` of the belt on its sidewalls, P1 (34), (47)-(49) [m s^-1 / (N m^-1)].
+
+    For m = 0 the velocity at x per line force per unit width of a line-excited
+    belt (P2 Figure 16); for even m > 0 the mode's share of a point force on the
+    midline (twice the line mobility of the mode, P1 (49)).
+    """
+    Ks = sidewall_stiffness(omega, belt, sidewall, m=m, **options)
+    return _crossbelt.modal_mobility(omega, belt, m, x, sidewall_stiffness=Ks)
+
+
+def input_mobility(omega, belt, sidewall, *, m=0, **options):
+    """Input mobility of mode m of the belt on its sidewalls, P2 Figure 18 [m s^-1 / (N m^-1)].
+
+    :func:`transfer_mobility` at x = 0; ``Re >= 0`` with damping (passive).
+    Below the belt/sidewall resonance it is a stiffness (phase near +90 deg).
+    """
+    return transfer_mobility(omega, belt, sidewall, 0.0, m=m, **options)
+
+
+def winkler_resonance(belt, sidewall):
+    """The belt/sidewall resonance of P2 (64) [Hz]: ``(1 / 2 pi) sqrt(2 K_s / (b mu_x))``.
+
+    The belt's mass per width ``b mu_x`` on the static stiffness of its two
+    sidewalls (Re K_s at 0 Hz, (27)): below it the sidewalls hold the belt as a
+    Winkler foundation of ``2 K_s / b`` per area and no wave propagates. P2
+    prints mu_s (the sidewall's mass per area) and "2 K_s / m"; the belt's
+    mass and ``2 K_s / b`` are meant (the errata).
+    """
+    K0 = float(np.real(_sidewall.dynamic_stiffness(0.0, sidewall)))
+    return float(np.sqrt(2 * K0 / (belt.width * belt.mass_per_area)) / (2 * np.pi))
+
+
+def _lossless(belt, sidewall):
+    return belt.lossless(), replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0)
+
+
+def cut_on_frequencies(belt, sidewall, m=0, *, f_max=2.0e4, **options):
+    """Frequencies [Hz] where a lossless root of mode m passes through k = 0, with the sidewall of P2.
+
+    As :func:`tyrewave.crossbelt.cut_on_frequencies`, with K_s a function of
+    frequency: at k = 0 the belt moves in phase along x, so the sidewall is
+    taken at k_x = 0 (exact at a cut-on). Sign changes of the constant term
+    that are poles of K_s (the sidewall's own resonances above the ring
+    frequency) or the switch between the models are not roots and are dropped.
+
+    Returns
+    -------
+    ndarray of float
+        Ascending. For m = 0 the first is the belt/sidewall resonance, the
+        frequency below which no energy propagates along the belt.
+    """
+    opt = replace(_options(options), belt_wave_speed=None)
+    b, s = _lossless(belt, sidewall)
+    m = _validate.mode_order(m)
+    from scipy.optimize import brentq
+
+    def const(f):
+        w = 2 * np.pi * np.atleast_1d(np.asarray(f, dtype=float))
+        Ks, _ = _solve(w, b, s, m, opt, kx=np.zeros(w.shape))
+        return np.real(_belt.dispersion_coefficients(w, b, m=m, sidewall_stiffness=Ks.real)[2])
+
+    f = np.geomspace(0.5, f_max, 6000)
+    c = const(f)
+    roots = []
+    for i in np.nonzero(np.sign(c[1:]) != np.sign(c[:-1]))[0]:
+        r = brentq(lambda x: float(const(x)[0]), f[i], f[i + 1], xtol=1e-9, rtol=1e-12)
+        edge = max(abs(c[i]), abs(c[i + 1]))
+        if abs(float(const(r)[0])) < 1e-6 * edge:  # a root, not a pole or the jump at the switch
+            roots.append(r)
+    return np.array(roots)
+
+
+def belt_sidewall_resonance(belt, sidewall, **options):
+    """The lowest frequency at which the belt's m = 0 wave cuts on on its sidewalls [Hz].
+
+    The first root of :func:`cut_on_frequencies`: (64) with the sidewall's
+    dynamic stiffness (27), whose arcs lend the belt edge their mass.
+    """
+    f = cut_on_frequencies(belt, sidewall, 0, **options)
+    return float(f[0]) if f.size else np.nan
+
+
+def gap_frequencies(sidewall):
+    """The band [Hz] in which neither sidewall model holds: (first across-sidewall resonance, ring frequency).
+
+    The lower edge is where the straightened sidewall, lossless and driven in
+    phase (k_x = 0), has its first resonance across its length, Re k_1 l_s = pi
+    for the travelling root of (39): from there bending and tension waves cross
+    the sidewall, which the curved static model (27) does not have (P2 section
+    1: "not accurate between about 200 Hz ... and the ring frequency"). The
+    upper edge is the ring frequency (28).
+    """
+    from scipy.optimize import brentq
+
+    s = replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0)
+    phase = lambda f: float(_sidewall.out_of_plane_wavenumbers(2 * np.pi * f, s)[0].real) * s.length - np.pi
+    f_hi = 1.0
+    while phase(f_hi) < 0:
+        f_hi *= 2
+    return float(brentq(phase, f_hi / 2 if f_hi > 1 else 1e-3, f_hi)), float(_sidewall.ring_frequency(sidewall))
+
+
+def attenuation(omega, belt, sidewall, *, distance=None, **options):
+    """The acceleration ratio a_3 / a_2 around the belt, P2 Figures 21-23 [-].
+
+    The m = 0 (line-excited) infinite belt on its sidewalls: the transfer
+    mobility at ``distance`` (half the circumference, pi R, by default: the far
+    side of the tyre) over the input mobility. An infinite belt has no
+    circumferential resonances and, with a sidewall, no rigid-body motion:
+    below the belt/sidewall resonance the ratio is that of the evanescent
+    waves, far below 1.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``> 0``.
+    belt, sidewall : Belt, Sidewall
+    distance : float, optional
+        Distance around the belt from the line force to a_3 [m]; a_2 is beside it.
+    **options
+        See :class:`Options`.
+
+    Returns
+    -------
+    ndarray of complex, shape of omega
+    """
+    x = np.pi * belt.radius if distance is None else _validate.position(distance)
+    omega = _validate.frequency(omega, allow_zero=False)
+    Ks = sidewall_stiffness(omega, belt, sidewall, **options)
+    Y0 = _belt.input_mobility(omega, belt, sidewall_stiffness=Ks)
+    return _belt.transfer_mobility(omega, belt, x, sidewall_stiffness=Ks) / Y0
+
+
+def _pad(pad_diameter):
+    d = float(pad_diameter)
+    if not np.isfinite(d) or d <= 0:
+        raise ValueError(f"pad_diameter must be a positive length [m], got {pad_diameter!r}")
+    return d
+
+
+def pad_stiffness(omega, sidewall, *, pad_diameter=PAD_DIAMETER, model="switch", bending=True):
+    """The sidewalls under a pad as a two-port between belt and hub, P2 (65) [N/m].
+
+    Under the pad the belt moves in phase (k_x = 0) over the pad's length
+    b_p, held by two sidewalls: stiffness ``2 b_p K`` (P2 (65), where "b is the
+    diameter of the pad").
+
+    * Below the ring frequency (curved membrane, (27)): input ``2 b_p K_s(omega)``;
+      the membrane carries its static stiffness to the hub, so transfer and hub
+      end are ``2 b_p K_s(0)`` (its inertia is the mass it lends the belt edge).
+    * Above it (straightened sidewall at k_x = 0, (34)-(35), the "upper curve
+      of Figure 12" with the tension path): input ``2 b_p K_in``, transfer
+      ``2 b_p K_T`` (:func:`tyrewave.sidewall.straight_stiffness`); the strip is
+      symmetric, so the hub end equals the input.
+
+    Returns
+    -------
+    K_input, K_transfer, K_hub : ndarray of complex
+        Force at the pad, force delivered to the hub (per unit pad
+        displacement, hub held) and the hub end's own stiffness [N/m].
+    """
+    opt = Options(model=model, bending=bending)
+    d = _pad(pad_diameter)
+    w = _validate.frequency(omega, allow_zero=(model != "above"))
+    above = np.ones(w.shape, bool) if model == "above" else (
+        np.zeros(w.shape, bool) if model == "below" else w >= 2 * np.pi * _sidewall.ring_frequency(sidewall))
+    K_in = np.empty(w.shape, complex)
+    K_tr = np.empty(w.shape, complex)
+    K_in[~above] = _sidewall.dynamic_stiffness(w[~above], sidewall)
+    K_tr[~above] = _sidewall.dynamic_stiffness(0.0, sidewall)
+    K_hub = K_tr.copy()
+    if np.any(above):
+        K_in[above], K_tr[above] = _sidewall.straight_stiffness(w[above], sidewall, kx=0.0, bending=opt.bending)
+        K_hub[above] = K_in[above]
+    return 2 * d * K_in, 2 * d * K_tr, 2 * d * K_hub
+
+
+def hub_acceleration_ratio(omega, sidewall, *, hub_mass=HUB_MASS, pad_diameter=PAD_DIAMETER, model="switch",
+                           bending=True):
+    """The hub's acceleration per pad acceleration a_4 / a_1, P2 (66) [-].
+
+    The hub mass M on the sidewalls under the pad, driven through them by the
+    pad's displacement: ``a_4 / a_1 = 2 b_p K_T / (2 b_p K_hub - omega^2 M)``.
+    P2 prints ``K_T / (K_s - omega^2 M)`` with the per-length stiffnesses,
+    which mixes N/m^2 with N/m; the factors 2 b_p of (65) are meant (the
+    errata). The wheel hop is the hub's resonance on the stiffness under the
+    pad, :func:`wheel_hop_frequency`.
+    """
+    M = float(hub_mass)
+    if not np.isfinite(M) or M <= 0:
+        raise ValueError(f"hub_mass must be a positive mass [kg], got {hub_mass!r}")
+    w = _validate.frequency(omega, allow_zero=(model != "above"))
+    _, K_tr, K_hub = pad_stiffness(w, sidewall, pad_diameter=pad_diameter, model=model, bending=bending)
+    return K_tr / (K_hub - w**2 * M)
+
+
+def wheel_hop_frequency(sidewall, *, hub_mass=HUB_MASS, pad_diameter=PAD_DIAMETER):
+    """The wheel-hop resonance, ``2 b_p Re K_s(0) = omega^2 M`` (P2 section 5.2) [Hz]."""
+    M = float(hub_mass)
+    if not np.isfinite(M) or M <= 0:
+        raise ValueError(f"hub_mass must be a positive mass [kg], got {hub_mass!r}")
+    K = 2 * _pad(pad_diameter) * float(np.real(_sidewall.dynamic_stiffness(0.0, sidewall)))
+    return float(np.sqrt(K / M) / (2 * np.pi))
+
+
+def input_accelerance(omega, belt, sidewall, *, pad_mass=PAD_MASS, pad_diameter=PAD_DIAMETER, **options):
+    """Acceleration of the pad per force, the quantity of P2 Figure 20 [m s^-2 / N].
+
+    The pad spans the belt's width, so it drives the m = 0 belt as a line
+    force: the belt's point mobility is the line mobility per width over b.
+    The pad adds the mass of ``pad_mass`` less the belt under it (mu_x b b_p,
+    already in the belt): ``a / F = i omega / (1 / Y + i omega m_pad)``.
+    The belt is infinite: no resonances of waves around the tyre.
+
+    Returns
+    -------
+    ndarray of complex, shape of omega
+    """
+    mp = float(pad_mass)
+    if not np.isfinite(mp) or mp < 0:
+        raise ValueError(f"pad_mass must be a mass >= 0 [kg], got {pad_mass!r}")
+    w = _validate.frequency(omega)
+    extra = max(mp - belt.mass_per_area * belt.width * _pad(pad_diameter), 0.0)
+    Y = input_mobility(w, belt, sidewall, **options) / belt.width
+    with np.errstate(divide="ignore", invalid="ignore"):
+        A = 1j * w / (1.0 / Y + 1j * w * extra)
+    return np.where(w == 0, 0.0, A)
+
+
+def local_stiffness(belt, sidewall, *, pad_diameter=PAD_DIAMETER):
+    """Two estimates of the static stiffness under a pad [N/m]: the sidewalls alone, and with the belt's spread.
+
+    ``"sidewalls"``: ``2 b_p K_s(0)``, P2's estimate (the 4.5e5 N/m of section
+    5.1). ``"belt"``: the infinite belt's static line stiffness times b, which
+    spreads the load beyond the pad along the belt (the stiffness the
+    accelerance's low-frequency slope measures, :func:`input_accelerance`).
+    """
+    d = _pad(pad_diameter)
+    K0 = _sidewall.dynamic_stiffness(0.0, sidewall)
+    w = 2 * np.pi * 1e-3  # quasi-static: the inertia terms are 1e-11 of the stiffness
+    Y = _belt.input_mobility(w, belt, sidewall_stiffness=K0)
+    return {"sidewalls": float(2 * d * K0.real), "belt": float(np.real(1j * w * belt.width / Y))}
