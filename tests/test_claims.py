@@ -20,7 +20,7 @@ def test_every_claim_evaluates_to_a_finite_value_and_a_verdict():
 def test_ids_are_unique_and_chapters_known():
     ids = [c.id for c in claims.CLAIMS]
     assert len(ids) == len(set(ids))
-    assert {c.chapter for c in claims.CLAIMS} <= {"regimes", "dispersion", "mobility", "crossbelt", "measurement", "sidewall", "sidewall_dynamic"}
+    assert {c.chapter for c in claims.CLAIMS} <= {"regimes", "dispersion", "mobility", "crossbelt", "measurement", "sidewall", "sidewall_dynamic", "coupled", "tyre_test"}
 
 
 def test_disagreements_carry_an_explanation():

@@ -211,6 +211,15 @@ def test_hub_follows_the_pad_at_low_frequency_and_hops():
     assert heavy < 1e-4
 
 
+def test_force_through_the_whole_belt_peaks_at_the_belt_sidewall_resonance():
+    """F_hub / F -> 1 statically and has its pole at the lossless m = 0 cut-on."""
+    assert abs(coupled.hub_force_ratio(2 * np.pi * 0.01, TABLE_1, S)) == pytest.approx(1.0, rel=1e-3)
+    f0 = coupled.belt_sidewall_resonance(TABLE_1, S)
+    f = np.geomspace(f0 / 1.5, f0 * 1.5, 3001)
+    r = np.abs(coupled.hub_force_ratio(2 * np.pi * f, LOSSLESS_BELT, LOSSLESS_SIDEWALL))
+    assert f[np.argmax(r)] == pytest.approx(f0, rel=1e-3)
+
+
 def test_input_accelerance_limits():
     """Low frequency: omega^2 over the belt's local stiffness; high frequency: bounded by the pad mass."""
     w = 2 * np.pi * 1.0

@@ -36,6 +36,7 @@ from typing import Callable
 import numpy as np
 
 from . import belt as _belt
+from . import coupled as _coupled
 from . import crossbelt as _crossbelt
 from . import measurement as _measurement
 from . import sidewall as _sidewall
@@ -669,6 +670,236 @@ CLAIMS = CLAIMS + (
                                              / abs(_straight(replace(SIDEWALL_TABLE_1, length=0.08, width=0.2), f, transfer=True))
                                              for f in np.geomspace(600.0, 3000.0, 40)])))),
         "geometric mean over 600 Hz - 3 kHz of |K_T(b = 0.1)| / |K_T(b = 0.2)|, l_s = 0.08 m, belt wave 100 m/s",
+    ),
+)
+
+
+# ------------------------------------------------------------------ P2 sections 4-6: the coupled tyre
+def _at(p_bar):
+    return _coupled.at_pressure(TABLE_1, SIDEWALL_TABLE_1, p_bar * BAR)
+
+
+def _geomean(values):
+    return float(np.exp(np.mean(np.log(np.abs(values)))))
+
+
+def _cut_on_change(m):
+    """Relative change of the cut-on of mode m that the sidewall makes, against P1's belt alone."""
+    with_sidewall = _coupled.cut_on_frequencies(TABLE_1, SIDEWALL_TABLE_1, m)[0]
+    return abs(with_sidewall / _crossbelt.cut_on_frequency(TABLE_1, m) - 1)
+
+
+def _rotational_with_sidewall():
+    """The m = 0 cut-on with the sidewall nearest the belt's rotational cut-on sqrt(S / rho I)."""
+    f = _coupled.cut_on_frequencies(TABLE_1, SIDEWALL_TABLE_1, 0)
+    return float(f[np.argmin(np.abs(f - _belt.rotational_cut_on(TABLE_1)))])
+
+
+def _accelerance_peak(f_lo=30.0, f_hi=400.0):
+    f = np.geomspace(f_lo, f_hi, 800)
+    return float(f[np.argmax(np.abs(_coupled.input_accelerance(_hz(f), TABLE_1, SIDEWALL_TABLE_1)))])
+
+
+def _high_frequency_transmission(p_bar):
+    w = _hz(np.geomspace(400.0, 1000.0, 60))
+    return _geomean(_coupled.attenuation(w, *_at(p_bar)))
+
+
+def _belt_wave_transfer_share():
+    """|K_T| under a free belt wave over |K_T| under the pad (k_x = 0), geometric mean over 600 Hz - 2 kHz."""
+    w = _hz(np.geomspace(600.0, 2000.0, 60))
+    Ks = _coupled.sidewall_stiffness(w, TABLE_1, SIDEWALL_TABLE_1, model="above")
+    kx = _belt.wavenumbers(w, TABLE_1, sidewall_stiffness=Ks)[:, 0].real
+    travelling = _sidewall.straight_stiffness(w, SIDEWALL_TABLE_1, kx=kx)[1]
+    in_phase = _sidewall.straight_stiffness(w, SIDEWALL_TABLE_1, kx=0.0)[1]
+    return _geomean(travelling / in_phase)
+
+
+_STIFF_SIDEWALL_NOTE = (
+    "The model's sidewall is stiffer than P2's: K_s(0) = 4.1e6 N/m^2 per sidewall at 2 bar, of which the "
+    "pressure gives 2.3e6 (17) and the preset's B_s = 17 N m 1.9e6 (25). P2's own estimate under a pad is "
+    "1.5e6 N/m^2, and its 130 Hz needs 2 K_s = 1.7e6 N/m^2 on the belt's 2.56 kg/m."
+)
+
+CLAIMS = CLAIMS + (
+    Claim(
+        "P2-4-eq64", "coupled", "P2 section 4, eq. (64)",
+        "The belt sidewall resonance (64), below which no energy propagates along the belt, is at 130 Hz.",
+        130.0, "Hz", "about", ABOUT,
+        lambda: _coupled.winkler_resonance(TABLE_1, SIDEWALL_TABLE_1),
+        "(64) with the belt's b mu_x = 2.56 kg/m and Re K_s(0) of (27), 2 bar",
+        _STIFF_SIDEWALL_NOTE,
+    ),
+    Claim(
+        "P2-4-cut-on-150", "coupled", "P2 section 4, Figure 17",
+        "The sidewall only significantly affects the m = 0 wave below the travelling-wave cut-on at about 150 Hz.",
+        150.0, "Hz", "about", ABOUT,
+        lambda: _coupled.belt_sidewall_resonance(TABLE_1, SIDEWALL_TABLE_1),
+        "first lossless m = 0 cut-on from the roots, K_s(omega) of (27) with the arcs' dynamic mass",
+        "The sidewalls' dynamic mass (10) (1.8 kg/m each beside the belt's 2.56) brings (64)'s 286 Hz down to "
+        "184 Hz; the stiffness is still that of the note on (64).",
+    ),
+    Claim(
+        "P2-4-cut-on-m2-lowest", "coupled", "P2 section 4, Figure 18",
+        "The cut-on frequencies of the m = 2, 4, 6 bending waves lie between 300 Hz and 1.6 kHz (printed '1.6 Hz'): m = 2.",
+        (300.0, 1600.0), "Hz", "within", 0.0,
+        lambda: float(_coupled.cut_on_frequencies(TABLE_1, SIDEWALL_TABLE_1, 2)[0]),
+        "first lossless m = 2 cut-on with K_s at k_x = 0",
+        "As without a sidewall (P1 Figure 10): m = 2 cuts on at 233 Hz with the preset's N_y = 2e4 N/m; 300 Hz "
+        "needs N_y = 3.7e4 N/m (see the cross-belt chapter).",
+    ),
+    Claim(
+        "P2-4-cut-on-m6-highest", "coupled", "P2 section 4, Figure 18",
+        "The cut-on frequencies of the m = 2, 4, 6 bending waves lie between 300 Hz and 1.6 kHz: m = 6.",
+        (300.0, 1600.0), "Hz", "within", 0.0,
+        lambda: float(_coupled.cut_on_frequencies(TABLE_1, SIDEWALL_TABLE_1, 6)[0]),
+        "first lossless m = 6 cut-on with K_s at k_x = 0",
+    ),
+    Claim(
+        "P2-4-cut-on-unchanged", "coupled", "P2 section 4, Figure 18 against P1 Figure 10",
+        "The cut-on frequencies of m = 2, 4, 6 are almost unchanged from the belt without sidewall.",
+        ABOUT, "-", "at_most", 0.0,
+        lambda: max(_cut_on_change(m) for m in (2, 4, 6)),
+        "largest |f_cut-on with sidewall / without - 1| over m = 2, 4, 6; 'almost unchanged' as within 20 %",
+    ),
+    Claim(
+        "P2-4-rotational-3-5k", "coupled", "P2 section 4, Figure 18",
+        "The cut-on of the 'rotational waves' is also seen between 3 and 5 kHz as before.",
+        (3000.0, 5000.0), "Hz", "within", 0.0,
+        lambda: _rotational_with_sidewall(),
+        "the m = 0 cut-on with the sidewall nearest sqrt(S / rho I)",
+        "'As before' holds exactly: for m = 0 the constant term factors as (1 - omega^2 rho I / S)(K - omega^2 mu), "
+        "so the rotational cut-on sqrt(S / rho I) does not move with the foundation. It is 2.18 kHz with "
+        "S = 3e5 N/m, as in P1 (see the dispersion chapter).",
+    ),
+    Claim(
+        "P2-5-pad-resonance-110", "tyre_test", "P2 section 5.1, Figure 20",
+        "The fundamental resonance of the belt upon the local sidewall stiffness occurred at about 110 Hz (measured).",
+        110.0, "Hz", "about", ABOUT,
+        _accelerance_peak,
+        "peak of |a_1 / F|, 30-400 Hz: the 0.66 kg pad (with the belt under it) on the infinite belt, 2 bar",
+        _STIFF_SIDEWALL_NOTE,
+    ),
+    Claim(
+        "P2-5-fig12-1.5e6", "tyre_test", "P2 section 5.1, Figure 12",
+        "The low-frequency prediction of the stiffness below a pad is given from Figure 12 as 1.5e6 N/m/m.",
+        1.5e6, "N/m^2", "about", ABOUT,
+        lambda: float(np.real(_sidewall.straight_stiffness(_hz(0.01), SIDEWALL_TABLE_1, bending=False)[1])),
+        "static limit of the straight sidewall's transfer stiffness at k_x = 0 (Figure 12's two paths), "
+        "E_s = 6.7e7 N/m^2, t_s = 7 mm",
+        "The longitudinal path alone is E_s t_s / l_s cos^2 theta_0 = 3.5e6 N/m^2 with Figure 12's E_s = 6.7e7; "
+        "1.5e6 follows with E_s = 3e7 N/m^2, the value P2 uses for its regime frequency (56).",
+    ),
+    Claim(
+        "P2-5-estimate-4.5e5", "tyre_test", "P2 section 5.1",
+        "This predicted value multiplied by twice the pad diameter gives 4.5e5 N/m.",
+        4.5e5, "N/m", "about", ARITHMETIC,
+        lambda: 1.5e6 * 2 * _coupled.PAD_DIAMETER,
+        "1.5e6 N/m^2 x 2 x 0.15 m",
+    ),
+    Claim(
+        "P2-5-local-stiffness", "tyre_test", "P2 section 5.1",
+        "The estimate under the pad is a reasonable estimate of the measured 3.16e5 N/m.",
+        3.16e5, "N/m", "order_of", ORDER_OF,
+        lambda: _coupled.local_stiffness(TABLE_1, SIDEWALL_TABLE_1)["sidewalls"],
+        "2 b_p Re K_s(0), b_p = 0.15 m, (27) at 2 bar ('reasonable' as within a factor 2)",
+        _STIFF_SIDEWALL_NOTE + " The belt spreads the load beyond the pad: its own static line stiffness times b "
+        "is 9.2e5 N/m.",
+    ),
+    Claim(
+        "P2-5-damped-by-500", "tyre_test", "P2 section 5.1",
+        "The resonances of waves around the belt have completely disappeared by 500 Hz due to the high damping.",
+        NO_RESONANCE, "-", "at_most", 0.0,
+        lambda: float(np.exp(_coupled.wavenumbers(_hz(500.0), TABLE_1, SIDEWALL_TABLE_1)[0].imag
+                             * 2 * np.pi * TABLE_1.radius)),
+        "|exp(-i k_1 2 pi R)| at 500 Hz: what a wave keeps after one circuit of the tyre (at most 10 %)",
+    ),
+    Claim(
+        "P2-5-wheel-hop-0bar", "tyre_test", "P2 section 5.2, Figure 24",
+        "The wheel hop resonance, when K_s = omega^2 M, is seen between 15 and 30 Hz: 0 bar.",
+        (15.0, 30.0), "Hz", "within", 0.0,
+        lambda: _coupled.wheel_hop_frequency(_at(0.0)[1]),
+        "2 b_p Re K_s(0) = omega^2 M, M = 30 kg, b_p = 0.15 m, 0 bar",
+    ),
+    Claim(
+        "P2-5-wheel-hop-2bar", "tyre_test", "P2 section 5.2, Figure 24",
+        "The wheel hop resonance is seen between 15 and 30 Hz: 2 bar.",
+        (15.0, 30.0), "Hz", "within", 0.0,
+        lambda: _coupled.wheel_hop_frequency(_at(2.0)[1]),
+        "as above, 2 bar",
+        _STIFF_SIDEWALL_NOTE,
+    ),
+    Claim(
+        "P2-5-cut-on-0bar-measured", "tyre_test", "P2 section 5.2, Figure 22",
+        "The lowest belt mode cuts on at the belt/sidewall resonance at 80 Hz for the 0 bar tyre (measured).",
+        80.0, "Hz", "about", ABOUT,
+        lambda: _coupled.belt_sidewall_resonance(*_at(0.0)),
+        "first lossless m = 0 cut-on, 0 bar (belt and sidewall tension zero, bending only)",
+        "At 0 bar only the sidewall's bending holds the belt: B_s = 17 N m on the pinned arc gives 1.9e6 N/m^2.",
+    ),
+    Claim(
+        "P2-5-cut-on-3bar-measured", "tyre_test", "P2 section 5.2, Figure 22",
+        "... and 120 Hz for the 3 bar tyre (measured).",
+        120.0, "Hz", "about", ABOUT,
+        lambda: _coupled.belt_sidewall_resonance(*_at(3.0)),
+        "first lossless m = 0 cut-on, 3 bar",
+        _STIFF_SIDEWALL_NOTE,
+    ),
+    Claim(
+        "P2-5-cut-on-0bar-theory", "tyre_test", "P2 section 5.2, Figure 23",
+        "Transmission only begins above the belt sidewall resonance, at 60 Hz for 0 bar (theory).",
+        60.0, "Hz", "about", ABOUT,
+        lambda: _coupled.belt_sidewall_resonance(*_at(0.0)),
+        "first lossless m = 0 cut-on, 0 bar",
+        "P2 calls its own 0 bar value 'rather low because a pinned-pinned sidewall value was assumed'; the "
+        "preset's B_s = 17 N m with the same pinned arc (25) gives twice its frequency.",
+    ),
+    Claim(
+        "P2-5-cut-on-3bar-theory", "tyre_test", "P2 section 5.2, Figure 23",
+        "... and at 150 Hz for 3 bar (theory).",
+        150.0, "Hz", "about", ABOUT,
+        lambda: _coupled.belt_sidewall_resonance(*_at(3.0)),
+        "first lossless m = 0 cut-on, 3 bar",
+        _STIFF_SIDEWALL_NOTE,
+    ),
+    Claim(
+        "P2-5-pressure-transmission", "tyre_test", "P2 section 5.2, Figures 22, 23",
+        "At higher frequencies the attenuation decreases with increasing pressure (transmission around the belt increases).",
+        1.0, "-", "greater", 0.0,
+        lambda: _high_frequency_transmission(3.0) / _high_frequency_transmission(0.0),
+        "geometric mean of |a_3 / a_2| over 400 Hz - 1 kHz at 3 bar over that at 0 bar",
+    ),
+    Claim(
+        "P2-5-cavity-220", "tyre_test", "P2 section 5.2, Figure 24",
+        "The feature at about 220 Hz is the air cavity's resonance when the circumference equals one acoustic wavelength.",
+        220.0, "Hz", "about", ABOUT,
+        lambda: SPEED_OF_SOUND_AIR / (2 * np.pi * TABLE_1.radius),
+        "c_air / (2 pi R), R = 0.3 m (the belt's radius: the cavity's mean circumference is a little less)",
+    ),
+    Claim(
+        "P2-6-belt-wave-transfer", "coupled", "P2 section 6",
+        "For the unloaded belt elsewhere the sidewall transfer stiffness becomes much less than in the contact patch.",
+        1 / ORDER_OF, "-", "at_most", 0.0,
+        _belt_wave_transfer_share,
+        "geometric mean over 600 Hz - 2 kHz of |K_T(k_x = Re k_1)| / |K_T(k_x = 0)|, self-consistent belt wave "
+        "('much less' as at most half)",
+    ),
+    Claim(
+        "P2-6-tension-until-1k", "coupled", "P2 section 6",
+        "The tension wave in the sidewall is dominant, at least until 1 kHz when bending becomes a major factor.",
+        1000.0, "Hz", "about", ABOUT,
+        lambda: float(_sidewall.regime_frequency(SIDEWALL_TABLE_1)),
+        "(56) at 2 bar with the preset's B_s = 17 N m",
+        "With B_s = 17 N m bending takes over at 215 Hz; 1 kHz needs B_s = 0.8 N m, near the thin-plate "
+        "E_s t_s^3 / 12 = 1.9 N m (which gives 650 Hz).",
+    ),
+    Claim(
+        "P2-6-resonance-100", "coupled", "P2 section 6",
+        "The sidewall only seems to affect belt vibration below the resonance of the belt upon the sidewall at about 100 Hz.",
+        100.0, "Hz", "about", ABOUT,
+        lambda: _coupled.belt_sidewall_resonance(TABLE_1, SIDEWALL_TABLE_1),
+        "first lossless m = 0 cut-on, 2 bar",
+        _STIFF_SIDEWALL_NOTE,
     ),
 )
 

@@ -51,7 +51,7 @@ __all__ = [
     "MODELS", "HUB_MASS", "PAD_DIAMETER", "PAD_MASS", "Options", "at_pressure", "sidewall_stiffness",
     "wavenumbers", "input_mobility", "transfer_mobility", "winkler_resonance", "cut_on_frequencies",
     "belt_sidewall_resonance", "gap_frequencies", "attenuation", "pad_stiffness", "hub_acceleration_ratio",
-    "wheel_hop_frequency", "input_accelerance", "local_stiffness",
+    "wheel_hop_frequency", "input_accelerance", "local_stiffness", "hub_force_ratio",
 ]
 
 MODELS = ("switch", "below", "above")
@@ -408,6 +408,24 @@ def hub_acceleration_ratio(omega, sidewall, *, hub_mass=HUB_MASS, pad_diameter=P
     w = _validate.frequency(omega, allow_zero=(model != "above"))
     _, K_tr, K_hub = pad_stiffness(w, sidewall, pad_diameter=pad_diameter, model=model, bending=bending)
     return K_tr / (K_hub - w**2 * M)
+
+
+def hub_force_ratio(omega, belt, sidewall, *, model="switch", bending=True):
+    """Force the sidewalls of the whole infinite belt deliver to a held hub, per line force on the belt [-].
+
+    The hub collects ``2 int K_T w(x) dx`` over the belt; with a transfer stiffness that
+    depends on the belt's wavenumber only the k = 0 part of the belt's motion reaches it,
+    ``int w dx = p / (2 K_s / b - omega^2 mu_x)`` for a line force p per width (the belt's
+    equation at k = 0). Per total force p b::
+
+        F_hub / F = 2 K_T(k_x = 0) / (2 K_s(k_x = 0) - omega^2 mu_x b)
+
+    1 statically (all the force reaches the hub), resonant at the belt/sidewall
+    resonance: the peak P2 says Figure 25 includes, which the pad's two-port (66) lacks.
+    """
+    w = _validate.frequency(omega, allow_zero=(model != "above"))
+    K_in, K_tr, _ = pad_stiffness(w, sidewall, pad_diameter=1.0, model=model, bending=bending)  # 2 K per length
+    return K_tr / (K_in - w**2 * belt.mass_per_area * belt.width)
 
 
 def wheel_hop_frequency(sidewall, *, hub_mass=HUB_MASS, pad_diameter=PAD_DIAMETER):

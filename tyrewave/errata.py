@@ -184,4 +184,43 @@ ERRATA = (
         "opposite of its own limits (41b), k_2 = -i chi_y^(1/2), and (42b), k_2 = -i k_b. The sum has both.",
         "tests/test_sidewall.py::test_approximate_wavenumbers_43_in_their_limits",
     ),
+    Erratum(
+        "P2-eq58-sign", "P2 section 3.2, eqs. (58), (63)",
+        r"\frac{F_T}{w} = -K_{QT}\sin^2\theta_0 + K_{NT}\cos^2\theta_0",
+        r"\frac{F_T}{w} = -\left(K_{QT}\sin^2\theta_0 + K_{NT}\cos^2\theta_0\right) \quad (K_{QT}, K_{NT} \text{ both the force put in at the hub})",
+        "The out-of-plane and in-plane paths are the same straight strip, inclined at theta_0 at the belt and at "
+        "the hub alike, so a radial belt displacement reaches the hub through both with one sign: statically "
+        "N_y / l_s sin^2 + E_s t_s / l_s cos^2. The printed relative minus sign comes with (53)'s K_QT, whose (48) "
+        "drops the minus sign of P1 (27); with one sign convention for both, (58) sets the paths against each "
+        "other. Figure 12 plots the two terms separately, so it is unaffected.",
+        "tests/test_sidewall.py::test_both_paths_push_the_hub_the_same_way_statically",
+    ),
+    Erratum(
+        "P2-eq64-mass", "P2 section 4, eq. (64) and the text before it",
+        r"f = \frac{1}{2\pi}\sqrt{\frac{2K_s}{b\mu_s}}, \quad \text{springs of stiffness } 2K_s/m",
+        r"f = \frac{1}{2\pi}\sqrt{\frac{2K_s}{b\mu_x}}, \quad \text{springs of stiffness } 2K_s/b \text{ per area}",
+        "The resonance is 'the belt mass ... with the sidewall stiffness': the belt's mass per area mu_x (16 kg/m^2), "
+        "not the sidewall's mu_s (11.2 kg/m^2 here), and the Winkler foundation of two sidewalls under a belt of "
+        "width b is 2 K_s / b per area (P1 (9), (46)). With a massless sidewall the m = 0 root passes through "
+        "k = 0 exactly at this frequency; the sidewalls' own dynamic mass (10) lowers it further.",
+        "tests/test_coupled.py::test_equation_64_is_the_cut_on_with_a_massless_sidewall",
+    ),
+    Erratum(
+        "P2-eq66-units", "P2 section 5.2, eqs. (65)-(66)",
+        r"\frac{a_4}{a_1} = \frac{K_T}{K_s - \omega^2 M}",
+        r"\frac{a_4}{a_1} = \frac{2b_pK_T}{2b_pK_s - \omega^2 M}, \quad b_p \text{ the pad diameter}",
+        "K_T and K_s are stiffnesses per unit length [N/m^2] and omega^2 M a stiffness [N/m]: the sidewalls under "
+        "the pad, 2 b_p K of (65) (where P2 reuses b, the belt width, for the pad diameter), are meant. The hub "
+        "mass on that two-port, driven by the pad's displacement, gives exactly this ratio; the wheel hop is "
+        "2 b_p K_s = omega^2 M.",
+        "tests/test_coupled.py::test_equation_66_is_the_two_mass_model",
+    ),
+    Erratum(
+        "P2-sec4-kHz", "P2 section 4, after Figure 17",
+        r"\text{cut-on frequencies of the } m = 2, 4, 6 \text{ bending waves between 300 Hz and 1.6 Hz}",
+        r"\dots \text{ between 300 Hz and 1.6 kHz}",
+        "The m = 2, 4, 6 cut-ons lie between a few hundred hertz and about a kilohertz (P1 Figure 10, P2 Figure 18); "
+        "1.6 Hz is a dropped 'k'.",
+        "tests/test_coupled.py::test_cut_on_of_higher_modes_is_a_root",
+    ),
 )

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from . import belt as _belt
+from . import coupled as _coupled
 from . import crossbelt as _crossbelt
 from . import measurement as _measurement
 from . import sidewall as _sidewall
@@ -24,6 +25,8 @@ __all__ = [
     "p1_fig3", "p1_fig4", "p1_fig6", "p1_fig8", "p1_fig9", "p1_fig10", "p1_fig11", "p1_fig13", "p1_fig15",
     "p2_fig4", "p2_fig5", "p2_fig7", "p2_fig8", "p2_fig11", "p2_fig12", "p2_fig14", "p2_fig15", "sidewall_arcs",
     "sidewall_stiffness_spectrum", "frequency_axis", "BELT_WAVE_SPEED",
+    "coupled_sidewall_stiffness", "p2_fig17", "p2_fig18", "p2_fig20", "p2_fig21", "p2_fig22", "p2_fig23",
+    "p2_fig24", "p2_fig25", "p2_attenuation", "p2_hub", "MEASURED_PAD_STIFFNESS",
 ]
 
 #: Line styles of the papers' captions: solid, long dash, short dash, dash-dot, dotted.
@@ -68,6 +71,7 @@ class FigureSpec:
     panels: int = 1
     kind: str = "lines"  #: "lines", or "beam" for the deformation patterns of P1-3
     panel_titles: tuple = ()
+    bands: tuple = ()  #: shaded x ranges ``(low, high, label)``, e.g. where a model does not hold
 
     def curve(self, label):
         """The curve with this legend label."""
@@ -169,6 +173,15 @@ def p1_fig8(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, distance=1.0, asymp
 
 
 MODE_STYLES = {0: (SOLID, "black"), 2: (DASHED, "black"), 4: (DASH_DOT, "0.35"), 6: (DOTTED, "0.35")}
+#: Greys of the modes where root 1 and root 2 take the line styles (P1 Figure 10, P2 Figure 17).
+MODE_GREYS = {0: "black", 2: "0.25", 4: "0.45", 6: "0.62"}
+
+
+def _mode_roots(k, m):
+    """Re k of root 1 (solid) and root 2 (dashed) of mode m, in the mode's grey."""
+    colour = MODE_GREYS.get(m, "0.5")
+    return (Curve(f"m = {m}, root 1", "rad/m", np.abs(k[:, 0].real), _style(SOLID, colour)),
+            Curve(f"m = {m}, root 2", "rad/m", np.abs(k[:, 1].real), _style(DASHED, colour)))
 
 
 def p1_fig9(belt=TABLE_1, modes=(0, 1, 2, 3, 4), n=201):
@@ -189,12 +202,8 @@ def p1_fig10(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, modes=(0, 2, 4, 6)
     f = frequency_axis() if f is None else np.asarray(f, dtype=float)
     w = 2 * np.pi * f
     curves = []
-    greys = {0: "black", 2: "0.25", 4: "0.45", 6: "0.62"}
     for m in modes:
-        k = _belt.wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness)
-        colour = greys.get(m, "0.5")
-        curves.append(Curve(f"m = {m}, root 1", "rad/m", np.abs(k[:, 0].real), _style(SOLID, colour)))
-        curves.append(Curve(f"m = {m}, root 2", "rad/m", np.abs(k[:, 1].real), _style(DASHED, colour)))
+        curves += _mode_roots(_belt.wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness), m)
     return FigureSpec("P1-10", "Real wavenumber roots for a tensioned belt with no sidewall", "frequency_Hz", f,
                       tuple(curves), "Frequency [Hz]", "Re k [rad/m]", ylim=(0.1, 1000.0))
 
@@ -489,10 +498,174 @@ def p1_fig3(belt=TABLE_1, n=241):
 
 
 #: Figure id -> function, for the command line and the book.
+# ------------------------------------------------------------------ P2 sections 4-5: the coupled tyre
+def _gap_band(sidewall):
+    lo, hi = _coupled.gap_frequencies(sidewall)
+    return ((lo, hi, "neither sidewall model holds (P2 section 1)"),)
+
+
+def coupled_sidewall_stiffness(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None):
+    """|K_s| the belt's m = 0 wave sees, both sidewall models across the ring frequency, with the gap shaded.
+
+    Solid: the model the coupled belt uses (the switch at the ring frequency,
+    the belt's own wavenumber above it). Dotted: the curved model (27) carried
+    on above, and the straight sidewall carried down below, where they do not
+    hold; dashed: P2's straight sidewall in the tension limit under a 100 m/s
+    belt wave (Figures 7, 8, 14).
+    """
+    f = frequency_axis(10.0, 5000.0, 400) if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    f_lo = _coupled.gap_frequencies(sidewall)[0]
+    part = f >= f_lo / 2
+    below = np.abs(_coupled.sidewall_stiffness(w, belt, sidewall, model="below"))
+    above = np.full(f.shape, np.nan)
+    above[part] = np.abs(_coupled.sidewall_stiffness(w[part], belt, sidewall, model="above"))
+    paper = np.full(f.shape, np.nan)
+    paper[part] = np.abs(_coupled.sidewall_stiffness(w[part], belt, sidewall, model="above",
+                                                     belt_wave_speed=BELT_WAVE_SPEED, bending=False))
+    used = np.abs(_coupled.sidewall_stiffness(w, belt, sidewall))
+    f_r = _sidewall.ring_frequency(sidewall)
+    curves = (
+        Curve("K_s used by the coupled belt", "N/m^2", used, _style(SOLID)),
+        Curve("curved sidewall (27), carried above the ring frequency", "N/m^2",
+              np.where(f >= f_r, below, np.nan), _style(DOTTED, "0.35")),
+        Curve("straight sidewall at the belt's wavenumber, carried below", "N/m^2",
+              np.where(f < f_r, above, np.nan), _style(DASH_DOT, "0.35")),
+        Curve("P2: tension limit, belt wave 100 m/s", "N/m^2", paper, _style(DASHED, "0.5")),
+    )
+    return FigureSpec("coupled-K", "The sidewall stiffness the belt sees", "frequency_Hz", f, curves,
+                      "Frequency [Hz]", "|K_s| [N/m$^2$]", ylim=(1e4, 1e9), bands=_gap_band(sidewall))
+
+
+def p2_fig17(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, modes=(0, 2, 4, 6), **options):
+    """P2 Figure 17: Re k of root 1 (solid) and root 2 (dashed), m = 0, 2, 4, 6, belt on its sidewalls."""
+    f = frequency_axis() if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    curves = []
+    for m in modes:
+        curves += _mode_roots(_coupled.wavenumbers(w, belt, sidewall, m=m, **options), m)
+    return FigureSpec("P2-17", "Real wavenumber roots of a tensioned belt with sidewalls", "frequency_Hz", f,
+                      tuple(curves), "Frequency [Hz]", "Re k [rad/m]", ylim=(0.1, 1000.0),
+                      bands=_gap_band(sidewall))
+
+
+def p2_fig18(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, modes=(0, 2, 4, 6), **options):
+    """P2 Figure 18: input mobility moduli of the line-excited belt on its sidewalls, m = 0, 2, 4, 6."""
+    f = frequency_axis() if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    curves = tuple(
+        Curve(f"m = {m}", "m/s/(N/m)", np.abs(_coupled.input_mobility(w, belt, sidewall, m=m, **options)),
+              _style(*MODE_STYLES.get(m, (SOLID, "0.5"))))
+        for m in modes
+    )
+    return FigureSpec("P2-18", "Input mobilities of a line-excited belt with sidewalls", "frequency_Hz", f,
+                      curves, "Frequency [Hz]", "Mobility per width [m s$^{-1}$ / (N m$^{-1}$)]",
+                      ylim=(1e-8, 1e-3), bands=_gap_band(sidewall))
+
+
+#: The local stiffness under the pad measured in P2 section 5.1 [N/m].
+MEASURED_PAD_STIFFNESS = 3.16e5
+
+
+def p2_fig20(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, pad_mass=_coupled.PAD_MASS,
+             pad_diameter=_coupled.PAD_DIAMETER, **options):
+    """Predicted counterpart of P2 Figure 20: |input accelerance| of the pad on the infinite belt.
+
+    With the stiffness lines ``omega^2 / K`` of the model's two local-stiffness
+    estimates and of the stiffness P2 measured (3.16e5 N/m), and the mass line
+    of the pad with the belt under it (0.66 kg).
+    """
+    f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    A = _coupled.input_accelerance(w, belt, sidewall, pad_mass=pad_mass, pad_diameter=pad_diameter, **options)
+    local = _coupled.local_stiffness(belt, sidewall, pad_diameter=pad_diameter)
+    grey = lambda ls: _style(ls, "0.55", 1.0)
+    curves = (
+        Curve("model: pad on the infinite belt", "m/s^2/N", np.abs(A), _style(SOLID)),
+        Curve("omega^2 / K, belt's local stiffness", "m/s^2/N", w**2 / local["belt"], grey(DASHED)),
+        Curve("omega^2 / K, sidewalls under the pad 2 b_p K_s", "m/s^2/N", w**2 / local["sidewalls"], grey(DASH_DOT)),
+        Curve("omega^2 / K, measured 3.16e5 N/m (P2)", "m/s^2/N", w**2 / MEASURED_PAD_STIFFNESS, grey(DOTTED)),
+        Curve("1 / m, pad with belt 0.66 kg", "m/s^2/N", np.full(f.shape, 1 / pad_mass), grey(SHORT_DASH)),
+    )
+    return FigureSpec("P2-20", "Input accelerance of the tyre under the pad (predicted)", "frequency_Hz", f,
+                      curves, "Frequency [Hz]", "|a$_1$ / F| [m s$^{-2}$ / N]", ylim=(1e-3, 1e2))
+
+
+def _pressure_curves(f, make, pressures_bar, unit):
+    styles = (DOTTED, DASH_DOT, SOLID, DASHED, SHORT_DASH)
+    return tuple(Curve(f"{p:g} bar", unit, make(p), _style(ls)) for p, ls in zip(pressures_bar, styles))
+
+
+def p2_attenuation(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, pressures_bar=(0.0, 1.0, 2.0, 3.0),
+                   fig_id="P2-23", distance=None, **options):
+    """P2 Figure 23 (and the predicted 21, 22): |a_3 / a_2| around the infinite belt against pressure.
+
+    Pressure acts on the belt's tensions and the sidewall alike (:func:`tyrewave.coupled.at_pressure`).
+    """
+    f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+
+    def ratio(p):
+        b, s = _coupled.at_pressure(belt, sidewall, p * BAR)
+        return np.abs(_coupled.attenuation(w, b, s, distance=distance, **options))
+
+    titles = {"P2-21": "Attenuation around the belt a3/a2, 2 bar (predicted)",
+              "P2-22": "Attenuation around the belt a3/a2 against pressure (predicted for Figure 22)",
+              "P2-23": "Theoretical attenuation around the belt a3/a2"}
+    return FigureSpec(fig_id, titles.get(fig_id, "Attenuation around the belt a3/a2"), "frequency_Hz", f,
+                      _pressure_curves(f, ratio, pressures_bar, "-"), "Frequency [Hz]", "|a$_3$ / a$_2$| [-]",
+                      ylim=(1e-4, 3.0), bands=_gap_band(sidewall))
+
+
+def p2_hub(sidewall=SIDEWALL_TABLE_1, f=None, *, pressures_bar=(0.0, 2.0), fig_id="P2-25",
+           hub_mass=_coupled.HUB_MASS, pad_diameter=_coupled.PAD_DIAMETER, **options):
+    """P2 Figure 25 (and the predicted 24): |a_4 / a_1|, hub per pad acceleration, (65)-(66)."""
+    f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+
+    def ratio(p):
+        s = replace(sidewall, pressure=p * BAR)
+        return np.abs(_coupled.hub_acceleration_ratio(w, s, hub_mass=hub_mass, pad_diameter=pad_diameter,
+                                                      **options))
+
+    titles = {"P2-24": "Acceleration ratio from the pad to the hub a4/a1 (predicted)",
+              "P2-25": "Theoretical acceleration ratio from the pad to the hub a4/a1"}
+    return FigureSpec(fig_id, titles.get(fig_id, "Acceleration ratio a4/a1"), "frequency_Hz", f,
+                      _pressure_curves(f, ratio, pressures_bar, "-"), "Frequency [Hz]", "|a$_4$ / a$_1$| [-]",
+                      ylim=(1e-4, 30.0), bands=_gap_band(sidewall))
+
+
+def p2_fig21(**kwargs):
+    """Predicted counterpart of P2 Figure 21: |a_3 / a_2| at 2 bar."""
+    return p2_attenuation(pressures_bar=(2.0,), fig_id="P2-21", **kwargs)
+
+
+def p2_fig22(**kwargs):
+    """Predicted counterpart of P2 Figure 22: |a_3 / a_2| at the measured pressures 0, 1, 1.5, 3 bar."""
+    return p2_attenuation(pressures_bar=(0.0, 1.0, 1.5, 3.0), fig_id="P2-22", **kwargs)
+
+
+def p2_fig23(**kwargs):
+    """P2 Figure 23: theoretical |a_3 / a_2| at 0, 1, 2, 3 bar."""
+    return p2_attenuation(pressures_bar=(0.0, 1.0, 2.0, 3.0), fig_id="P2-23", **kwargs)
+
+
+def p2_fig24(**kwargs):
+    """Predicted counterpart of P2 Figure 24: |a_4 / a_1| at the measured pressures 0, 1, 2 bar."""
+    return p2_hub(pressures_bar=(0.0, 1.0, 2.0), fig_id="P2-24", **kwargs)
+
+
+def p2_fig25(**kwargs):
+    """P2 Figure 25: theoretical |a_4 / a_1| at 0 and 2 bar."""
+    return p2_hub(pressures_bar=(0.0, 2.0), fig_id="P2-25", **kwargs)
+
+
 FIGURES = {"P1-3": p1_fig3, "P1-4": p1_fig4, "P1-6": p1_fig6, "P1-8": p1_fig8, "P1-9": p1_fig9,
            "P1-10": p1_fig10, "P1-11": p1_fig11, "P1-13": p1_fig13, "P1-15": p1_fig15,
            "P2-4": p2_fig4, "P2-5": p2_fig5, "P2-7": p2_fig7, "P2-8": p2_fig8, "P2-11": p2_fig11,
-           "P2-12": p2_fig12, "P2-14": p2_fig14, "P2-15": p2_fig15}
+           "P2-12": p2_fig12, "P2-14": p2_fig14, "P2-15": p2_fig15, "P2-17": p2_fig17, "P2-18": p2_fig18,
+           "P2-20": p2_fig20, "P2-21": p2_fig21, "P2-22": p2_fig22, "P2-23": p2_fig23, "P2-24": p2_fig24,
+           "P2-25": p2_fig25}
 
 
 def figure(fig_id, **kwargs):
@@ -548,6 +721,8 @@ def render(spec, ax=None, *, reference=None, legend=True):
                     a.plot(reference.x, c.y, color="0.82", lw=2.5, zorder=0)
         if spec.kind == "beam":
             _draw_beam(a, spec, i)
+        for lo, hi, label in spec.bands:
+            a.axvspan(lo, hi, facecolor="0.88", edgecolor="0.6", hatch="///", lw=0.0, zorder=0, label=label)
         for c in spec.curves:
             if c.panel == i and spec.kind == "lines":
                 a.plot(spec.x, c.y, label=c.label, **c.style)
@@ -583,6 +758,8 @@ def write_csv(spec, path, *, comments=()):
 def _write_rows(spec, fh, comments):
     for line in comments:
         fh.write(f"# {line}\n")
+    for lo, hi, label in spec.bands:
+        fh.write(f"# shaded band: {label}: {spec.x_name} {lo:.6g} to {hi:.6g}\n")
     out = csv.writer(fh)
     out.writerow([spec.x_name] + [c.column for c in spec.curves])
     for i, xv in enumerate(spec.x):
