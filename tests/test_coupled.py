@@ -99,7 +99,11 @@ def test_the_fixed_point_is_self_consistent(m):
     w = W[F > 400]
     Ks = coupled.sidewall_stiffness(w, TABLE_1, S, m=m, model="above")
     k1 = belt.wavenumbers(w, TABLE_1, m=m, sidewall_stiffness=Ks)[:, 0]
-    assert_allclose(Ks, sw.straight_stiffness(w, S, kx=k1.real)[0], rtol=1e-8)
+    free = belt.wavenumbers(w, TABLE_1, m=m)[:, 0]
+    below_cut_on = np.abs(free.imag) > np.abs(free.real)  # no travelling wave: taken at k_x = 0
+    kx = np.where(below_cut_on, 0.0, np.abs(k1.real))
+    assert_allclose(Ks, sw.straight_stiffness(w, S, kx=kx)[0], rtol=1e-8)
+    assert np.any(~below_cut_on)
 
 
 def test_a_fixed_belt_wave_speed_is_p2s_choice():

@@ -115,3 +115,30 @@ def test_the_download_holds_the_parameters_and_the_curves():
     data = base64.b64decode(ex.download.value.split("base64,")[1].split('"')[0]).decode()
     assert "Belt.tension = 30000.0" in data
     assert data.splitlines()[len(ex.parameter_lines()) + 1].startswith("frequency_Hz,")
+
+
+def test_hub_explorer_hub_mass_and_pad_reach_the_wheel_hop():
+    from tyrewave import coupled
+    from tyrewave.parameters import SIDEWALL_TABLE_1
+
+    ex = widgets.EXPLORERS["hub"][2]()
+    ex.controls["hub_mass"].value = 120.0
+    ex.controls["pad_mm"].value = 60.0
+    hop = coupled.wheel_hop_frequency(SIDEWALL_TABLE_1, hub_mass=120.0, pad_diameter=0.06)
+    assert f"wheel hop {hop:.1f} Hz" in ex.status.value
+    expected = np.abs(coupled.hub_acceleration_ratio(2 * np.pi * ex.f, SIDEWALL_TABLE_1, hub_mass=120.0,
+                                                     pad_diameter=0.06))
+    np.testing.assert_allclose(ex.lines[1].get_ydata(), expected)
+
+
+def test_tyre_explorer_mode_and_pressure_reach_the_mobility():
+    from tyrewave import BAR, coupled
+    from tyrewave.parameters import SIDEWALL_TABLE_1, TABLE_1
+
+    ex = widgets.EXPLORERS["tyre"][2]()
+    ex.controls["m"].value = 4
+    ex.controls["pressure_bar"].value = 1.0
+    b, s = coupled.at_pressure(TABLE_1, SIDEWALL_TABLE_1, 1.0 * BAR)
+    expected = np.abs(coupled.input_mobility(2 * np.pi * ex.f, b, s, m=4))
+    np.testing.assert_allclose(ex.lines[0].get_ydata(), expected)
+    assert f"m = 4 cuts on at {coupled.cut_on_frequency(b, s, 4):.0f} Hz" in ex.status.value

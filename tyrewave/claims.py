@@ -685,7 +685,7 @@ def _geomean(values):
 
 def _cut_on_change(m):
     """Relative change of the cut-on of mode m that the sidewall makes, against P1's belt alone."""
-    with_sidewall = _coupled.cut_on_frequencies(TABLE_1, SIDEWALL_TABLE_1, m)[0]
+    with_sidewall = _coupled.cut_on_frequency(TABLE_1, SIDEWALL_TABLE_1, m)
     return abs(with_sidewall / _crossbelt.cut_on_frequency(TABLE_1, m) - 1)
 
 
@@ -743,7 +743,7 @@ CLAIMS = CLAIMS + (
         "P2-4-cut-on-m2-lowest", "coupled", "P2 section 4, Figure 18",
         "The cut-on frequencies of the m = 2, 4, 6 bending waves lie between 300 Hz and 1.6 kHz (printed '1.6 Hz'): m = 2.",
         (300.0, 1600.0), "Hz", "within", 0.0,
-        lambda: float(_coupled.cut_on_frequencies(TABLE_1, SIDEWALL_TABLE_1, 2)[0]),
+        lambda: float(_coupled.cut_on_frequency(TABLE_1, SIDEWALL_TABLE_1, 2)),
         "first lossless m = 2 cut-on with K_s at k_x = 0",
         "As without a sidewall (P1 Figure 10): m = 2 cuts on at 233 Hz with the preset's N_y = 2e4 N/m; 300 Hz "
         "needs N_y = 3.7e4 N/m (see the cross-belt chapter).",
@@ -752,7 +752,7 @@ CLAIMS = CLAIMS + (
         "P2-4-cut-on-m6-highest", "coupled", "P2 section 4, Figure 18",
         "The cut-on frequencies of the m = 2, 4, 6 bending waves lie between 300 Hz and 1.6 kHz: m = 6.",
         (300.0, 1600.0), "Hz", "within", 0.0,
-        lambda: float(_coupled.cut_on_frequencies(TABLE_1, SIDEWALL_TABLE_1, 6)[0]),
+        lambda: float(_coupled.cut_on_frequency(TABLE_1, SIDEWALL_TABLE_1, 6)),
         "first lossless m = 6 cut-on with K_s at k_x = 0",
     ),
     Claim(

@@ -27,10 +27,14 @@ Two sidewall models, and the switch between them (``model``):
   where bending waves cross the curved sidewall (P2 section 1); the switch
   shows as a jump in K_s at the ring frequency, and the figures shade the band.
 
-The fixed point uses the trace wavenumber Re k of the belt's root 1 (its
+The fixed point uses the trace wavenumber |Re k| of the belt's root 1 (its
 travelling wave; the slow decay along the belt is not carried into the
-sidewall, which keeps K_s passive) and lets root 2, the near field, see the
-same K_s: a polynomial dispersion relation per frequency, as in P1.
+sidewall, which keeps K_s passive; the sidewall sees k_x^2, so the sign does
+not matter) and lets root 2, the near field, see the same K_s: a polynomial
+dispersion relation per frequency, as in P1. A mode below its cut-on (the
+free belt's root 1 decays faster than it turns, |Im k| > |Re k|) has no
+travelling wave; it moves nearly in phase over its decay length, as at its
+cut-on, and the sidewall is taken at k_x = 0 there.
 
 Under a pad the belt moves in phase over the pad's length (k_x = 0): the
 sidewalls there are a two-port between the belt and the hub (:func:`pad_stiffness`),
@@ -50,6 +54,7 @@ from .parameters import belt_tension_from_pressure
 __all__ = [
     "MODELS", "HUB_MASS", "PAD_DIAMETER", "PAD_MASS", "Options", "at_pressure", "sidewall_stiffness",
     "wavenumbers", "input_mobility", "transfer_mobility", "winkler_resonance", "cut_on_frequencies",
+    "cut_on_frequency",
     "belt_sidewall_resonance", "gap_frequencies", "attenuation", "pad_stiffness", "hub_acceleration_ratio",
     "wheel_hop_frequency", "input_accelerance", "local_stiffness", "hub_force_ratio",
 ]
@@ -134,14 +139,18 @@ def _above(w, belt, sidewall, m, opt, kx=None):
     if opt.belt_wave_speed is not None:
         kx = w / opt.belt_wave_speed
         return straight(kx), kx
-    G = lambda q: _belt.wavenumbers(w, belt, m=m, sidewall_stiffness=straight(q))[..., 0].real
+    # |Re k_1|: below a cut-on the near-field pair has Re k of either sign; the sidewall sees k_x^2
+    G = lambda q: np.abs(_belt.wavenumbers(w, belt, m=m, sidewall_stiffness=straight(q))[..., 0].real)
     k_free = _belt.wavenumbers(w, belt, m=m)[..., 0]  # the free belt's wave to start from
-    q_old = k_free.real
+    # a mode below its cut-on (root 1 decays faster than it turns) moves in phase along the belt
+    # over its decay length, as at its cut-on (k = 0): the sidewall is taken at k_x = 0 there
+    evanescent = np.abs(k_free.imag) > np.abs(k_free.real)
+    q_old = np.where(evanescent, 0.0, np.abs(k_free.real))
     scale = np.abs(k_free)  # converged when the residual is small beside the free wave's |k|
-    h_old = G(q_old) - q_old
+    h_old = np.where(evanescent, 0.0, G(q_old) - q_old)
     q = np.maximum(q_old + h_old, 0.0)
     for _ in range(_MAX_ITER):
-        h = G(q) - q
+        h = np.where(evanescent, 0.0, G(q) - q)
         if np.all(np.abs(h) <= _TOL * np.maximum(scale, q)):
             return straight(q), q
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -250,7 +259,7 @@ def _lossless(belt, sidewall):
     return belt.lossless(), replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0)
 
 
-def cut_on_frequencies(belt, sidewall, m=0, *, f_max=2.0e4, **options):
+def cut_on_frequencies(belt, sidewall, m=0, *, f_max=2.0e4, first=False, **options):
     """Frequencies [Hz] where a lossless root of mode m passes through k = 0, with the sidewall of P2.
 
     As :func:`tyrewave.crossbelt.cut_on_frequencies`, with K_s a function of
@@ -258,6 +267,9 @@ def cut_on_frequencies(belt, sidewall, m=0, *, f_max=2.0e4, **options):
     taken at k_x = 0 (exact at a cut-on). Sign changes of the constant term
     that are poles of K_s (the sidewall's own resonances above the ring
     frequency) or the switch between the models are not roots and are dropped.
+
+    first : bool
+        Stop at the first root.
 
     Returns
     -------
@@ -283,7 +295,18 @@ def cut_on_frequencies(belt, sidewall, m=0, *, f_max=2.0e4, **options):
         edge = max(abs(c[i]), abs(c[i + 1]))
         if abs(float(const(r)[0])) < 1e-6 * edge:  # a root, not a pole or the jump at the switch
             roots.append(r)
+            if first:
+                break
     return np.array(roots)
+
+
+def cut_on_frequency(belt, sidewall, m=0, **options):
+    """The lowest frequency [Hz] at which mode m cuts on with the sidewall of P2 (NaN if none below 20 kHz).
+
+    The first root of :func:`cut_on_frequencies`, found without refining the others.
+    """
+    f = cut_on_frequencies(belt, sidewall, m, first=True, **options)
+    return float(f[0]) if f.size else np.nan
 
 
 def belt_sidewall_resonance(belt, sidewall, **options):
@@ -292,8 +315,7 @@ def belt_sidewall_resonance(belt, sidewall, **options):
     The first root of :func:`cut_on_frequencies`: (64) with the sidewall's
     dynamic stiffness (27), whose arcs lend the belt edge their mass.
     """
-    f = cut_on_frequencies(belt, sidewall, 0, **options)
-    return float(f[0]) if f.size else np.nan
+    return cut_on_frequency(belt, sidewall, 0, **options)
 
 
 def gap_frequencies(sidewall):

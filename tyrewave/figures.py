@@ -26,7 +26,8 @@ __all__ = [
     "p2_fig4", "p2_fig5", "p2_fig7", "p2_fig8", "p2_fig11", "p2_fig12", "p2_fig14", "p2_fig15", "sidewall_arcs",
     "sidewall_stiffness_spectrum", "frequency_axis", "BELT_WAVE_SPEED",
     "coupled_sidewall_stiffness", "p2_fig17", "p2_fig18", "p2_fig20", "p2_fig21", "p2_fig22", "p2_fig23",
-    "p2_fig24", "p2_fig25", "p2_attenuation", "p2_hub", "MEASURED_PAD_STIFFNESS",
+    "p2_fig24", "p2_fig25", "p2_attenuation", "p2_hub", "MEASURED_PAD_STIFFNESS", "coupled_mobility",
+    "tyre_transmission",
 ]
 
 #: Line styles of the papers' captions: solid, long dash, short dash, dash-dot, dotted.
@@ -658,6 +659,49 @@ def p2_fig24(**kwargs):
 def p2_fig25(**kwargs):
     """P2 Figure 25: theoretical |a_4 / a_1| at 0 and 2 bar."""
     return p2_hub(pressures_bar=(0.0, 2.0), fig_id="P2-25", **kwargs)
+
+
+def coupled_mobility(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, m=0, pressure_bar=None):
+    """Input mobility of mode m of the belt on its sidewalls beside the belt alone (the tyre explorer).
+
+    With ``pressure_bar`` the pressure acts on belt and sidewall alike
+    (:func:`tyrewave.coupled.at_pressure`); otherwise the given belt and sidewall.
+    """
+    f = frequency_axis() if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    if pressure_bar is not None:
+        belt, sidewall = _coupled.at_pressure(belt, sidewall, pressure_bar * BAR)
+    y = _coupled.input_mobility(w, belt, sidewall, m=m)
+    unit = "m/s/(N/m)"
+    curves = (
+        Curve(f"input mobility modulus, m = {m}, with sidewalls", unit, np.abs(y), _style(SOLID)),
+        Curve(f"input mobility real part, m = {m}, with sidewalls", unit, y.real, _style(SHORT_DASH)),
+        Curve(f"input mobility modulus, m = {m}, belt alone (P1)", unit,
+              np.abs(_crossbelt.modal_mobility(w, belt, m)), _style(DASH_DOT, "0.45")),
+    )
+    return FigureSpec("coupled-Y", f"Input mobility of mode m = {m} with and without sidewalls", "frequency_Hz", f,
+                      curves, "Frequency [Hz]", "Mobility per width [m s$^{-1}$ / (N m$^{-1}$)]",
+                      ylim=(1e-8, 1e-2))
+
+
+def tyre_transmission(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, pressure_bar=2.0,
+                      hub_mass=_coupled.HUB_MASS, pad_diameter=_coupled.PAD_DIAMETER):
+    """Around the belt and to the hub at one pressure: |a_3 / a_2|, |a_4 / a_1| (66) and the whole belt's hub force.
+
+    The hub explorer's figure: every curve a ratio [-].
+    """
+    f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    b, s = _coupled.at_pressure(belt, sidewall, pressure_bar * BAR)
+    curves = (
+        Curve("a3 / a2 around the belt (infinite belt)", "-", np.abs(_coupled.attenuation(w, b, s)), _style(SOLID)),
+        Curve("a4 / a1 hub per pad (66)", "-", np.abs(_coupled.hub_acceleration_ratio(
+            w, s, hub_mass=hub_mass, pad_diameter=pad_diameter)), _style(DASHED)),
+        Curve("F_hub / F through the whole belt, hub held", "-", np.abs(_coupled.hub_force_ratio(w, b, s)),
+              _style(DOTTED, "0.35")),
+    )
+    return FigureSpec("tyre-transmission", "Transmission around the belt and to the hub", "frequency_Hz", f,
+                      curves, "Frequency [Hz]", "Ratio [-]", ylim=(1e-4, 30.0))
 
 
 FIGURES = {"P1-3": p1_fig3, "P1-4": p1_fig4, "P1-6": p1_fig6, "P1-8": p1_fig8, "P1-9": p1_fig9,

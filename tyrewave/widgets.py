@@ -18,13 +18,16 @@ from IPython.display import display
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from PIL import Image
 
+from . import coupled as _coupled
 from . import crossbelt as _crossbelt
+from . import sidewall as _sidewall
 from . import figures as _figures
 from .parameters import BAR, SIDEWALL_TABLE_1, TABLE_1
 
 __all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "ExperimentExplorer", "SidewallExplorer",
            "dispersion_explorer", "mobility_explorer", "crossbelt_explorer", "experiment_explorer",
-           "sidewall_explorer", "belt_from_controls"]
+           "sidewall_explorer", "belt_from_controls", "TyreExplorer", "HubExplorer", "tyre_explorer",
+           "hub_explorer"]
 
 _STYLE = {"description_width": "14em"}
 _LAYOUT = W.Layout(width="34em")
@@ -337,6 +340,97 @@ def sidewall_explorer():
     return SidewallExplorer(_figures.sidewall_stiffness_spectrum)
 
 
+def _tyre_sidewall(pressure_bar, aspect, bending_stiffness=None, base=SIDEWALL_TABLE_1):
+    """The sidewall a tyre explorer's controls describe (pressure, l_s / b and optionally B_s)."""
+    s = replace(base, pressure=pressure_bar * BAR, length=aspect * base.width)
+    return s if bending_stiffness is None else replace(s, bending_stiffness=bending_stiffness)
+
+
+def _pressure_slider(value=SIDEWALL_TABLE_1.pressure / BAR):
+    return _slider(W.FloatSlider, "Inflation pressure [bar]", value=value, min=0.0, max=3.5, step=0.05,
+                   readout_format=".2f")
+
+
+def _aspect_slider():
+    s = SIDEWALL_TABLE_1
+    return _slider(W.FloatSlider, "Aspect ratio l_s / b", value=s.length / s.width, min=0.3, max=1.0, step=0.005,
+                   readout_format=".3f")
+
+
+class TyreExplorer(Explorer):
+    """The belt on its sidewalls (P2 section 4): pressure, aspect ratio, sidewall bending, mode order."""
+
+    def make_controls(self):
+        return {
+            "pressure_bar": _pressure_slider(),
+            "aspect": _aspect_slider(),
+            "sidewall_bending": _slider(W.FloatLogSlider, "Sidewall bending B_s [N m]",
+                                        value=SIDEWALL_TABLE_1.bending_stiffness, base=10, min=-0.5, max=1.7,
+                                        step=0.01),
+            "m": _slider(W.IntSlider, "Cross-belt mode m", value=0, min=0, max=8, step=2),
+        }
+
+    def figure_args(self):
+        v = self.values()
+        s = _tyre_sidewall(v["pressure_bar"], v["aspect"], v["sidewall_bending"])
+        b, s = _coupled.at_pressure(TABLE_1, s, s.pressure)
+        return b, {"sidewall": s, "m": v["m"]}
+
+    def parameter_lines(self):
+        s = self.figure_args()[1]["sidewall"]
+        return super().parameter_lines() + [f"Sidewall.{f.name} = {getattr(s, f.name)!r}" for f in fields(s)]
+
+    def status_text(self, b, kwargs):
+        s, m = kwargs["sidewall"], kwargs["m"]
+        lo, hi = _coupled.gap_frequencies(s)
+        K0 = float(np.real(_sidewall.dynamic_stiffness(0.0, s)))
+        cut = _coupled.cut_on_frequency(b, s, m)
+        return (f"K<sub>s</sub>(0) = {K0:.3g} N/m<sup>2</sup>, (64): {_coupled.winkler_resonance(b, s):.0f} Hz, "
+                f"m = {m} cuts on at {cut:.0f} Hz; sidewall models fail {lo:.0f}-{hi:.0f} Hz")
+
+
+class HubExplorer(Explorer):
+    """Around the belt and to the hub (P2 section 5): pressure, aspect ratio, hub mass, pad size."""
+
+    def make_controls(self):
+        return {
+            "pressure_bar": _pressure_slider(),
+            "aspect": _aspect_slider(),
+            "hub_mass": _slider(W.FloatLogSlider, "Hub mass M [kg]", value=_coupled.HUB_MASS, base=10, min=0.0,
+                                max=2.5, step=0.01),
+            "pad_mm": _slider(W.FloatSlider, "Pad diameter b_p [mm]", value=_coupled.PAD_DIAMETER * 1e3, min=20.0,
+                              max=300.0, step=5.0, readout_format=".0f"),
+        }
+
+    def figure_args(self):
+        v = self.values()
+        s = _tyre_sidewall(v["pressure_bar"], v["aspect"])
+        return TABLE_1, {"sidewall": s, "pressure_bar": v["pressure_bar"], "hub_mass": v["hub_mass"],
+                         "pad_diameter": v["pad_mm"] / 1e3}
+
+    def parameter_lines(self):
+        s = self.figure_args()[1]["sidewall"]
+        return super().parameter_lines() + [f"Sidewall.{f.name} = {getattr(s, f.name)!r}" for f in fields(s)]
+
+    def status_text(self, b, kwargs):
+        s = kwargs["sidewall"]
+        b, s = _coupled.at_pressure(b, s, s.pressure)
+        hop = _coupled.wheel_hop_frequency(s, hub_mass=kwargs["hub_mass"], pad_diameter=kwargs["pad_diameter"])
+        K = _coupled.local_stiffness(b, s, pad_diameter=kwargs["pad_diameter"])["sidewalls"]
+        return (f"wheel hop {hop:.1f} Hz, stiffness under the pad 2 b<sub>p</sub> K<sub>s</sub> = {K:.3g} N/m, "
+                f"belt/sidewall resonance {_coupled.belt_sidewall_resonance(b, s):.0f} Hz")
+
+
+def tyre_explorer():
+    """Explorer of the belt on its sidewalls: the input mobility of a mode (P2 Figures 17, 18)."""
+    return TyreExplorer(_figures.coupled_mobility)
+
+
+def hub_explorer():
+    """Explorer of the attenuation around the belt and the hub's acceleration (P2 Figures 23, 25)."""
+    return HubExplorer(_figures.tyre_transmission, f=_figures.frequency_axis(10.0, 1000.0, 200))
+
+
 #: The explorers of the app and the book, by name: (title, what it shows, factory).
 EXPLORERS = {
     "dispersion": ("Dispersion", "Wavenumbers of the belt, P1 Figure 4", dispersion_explorer),
@@ -344,6 +438,10 @@ EXPLORERS = {
     "crossbelt": ("Cross-belt modes", "Roots of a cross-belt mode against m = 0, P1 Figure 10", crossbelt_explorer),
     "experiment": ("Wave-speed experiment", "The virtual phase-slope measurement, P1 Figure 13", experiment_explorer),
     "sidewall": ("Sidewall", "Input and transfer stiffness of the sidewall, P2 Figures 5, 7, 8, 14", sidewall_explorer),
+    "tyre": ("Belt on its sidewalls", "Input mobility of a mode of the belt on its sidewalls, P2 Figures 17, 18",
+             tyre_explorer),
+    "hub": ("Around the belt and to the hub", "Attenuation a3/a2 and hub acceleration a4/a1, P2 Figures 23, 25",
+            hub_explorer),
 }
 
 
