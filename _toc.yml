@@ -14,6 +14,9 @@ parts:
     chapters:
       - file: book/sidewall_static
       - file: book/sidewall_dynamic
+      - file: book/coupled
+      - file: book/tyre_test
+      - file: book/whole_model
   - caption: Exercises
     chapters:
       - file: exercises/regimes
@@ -24,6 +27,9 @@ parts:
       - file: exercises/measurement
       - file: exercises/sidewall_static
       - file: exercises/sidewall_dynamic
+      - file: exercises/coupled
+      - file: exercises/tyre_test
+      - file: exercises/whole_model
   - caption: Appendices
     chapters:
       - file: book/nomenclature

@@ -1,6 +1,7 @@
 """The sympy derivations against the printed equations and against the code."""
 
 import numpy as np
+import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
 
@@ -88,3 +89,17 @@ def test_equation_34_numerically_equals_the_code():
         for x in (0.0, 0.5):
             value = _numeric(expr.subs({s["k1"]: k1, s["k2"]: k2, s["x"]: x, s["F"]: 1}), omega)
             assert_allclose(belt.transfer_mobility(omega, TABLE_1, x), value, rtol=1e-10)
+
+
+def test_cut_on_of_the_belt_on_a_foundation_factors():
+    """k = 0 where K = omega^2 mu (P2 (64) with the belt's mass) or omega^2 = S / rho I, whatever K."""
+    s = derivations.symbols()
+    K, mu, w, S, rhoI, B = (s[n] for n in ("K", "mu", "omega", "S", "rhoI", "B"))
+    got = derivations.foundation_cut_on()
+    assert sp.simplify(got["constant"] - (K - mu * w**2) * (S - w**2 * rhoI) / (B * S)) == 0
+    b = TABLE_1.lossless()
+    Kv, wv = 3.0e7, 2 * np.pi * 300.0
+    _, _, c = belt.dispersion_coefficients(wv, b, sidewall_stiffness=Kv * b.width / 2)
+    value = got["constant"].subs({K: Kv, mu: b.mass_per_area, w: wv, S: b.shear_stiffness, rhoI: b.rotary_inertia,
+                                   B: b.bending_stiffness})
+    assert complex(c) == pytest.approx(complex(value), rel=1e-10)

@@ -15,6 +15,7 @@ __all__ = [
     "equation_16",
     "equation_17",
     "foundation_terms",
+    "foundation_cut_on",
     "line_force_solution",
     "shear_angles",
     "equation_34_printed",
@@ -149,6 +150,24 @@ def foundation_terms():
     derived = sp.expand(det * (1 + N / S) / lead)
     paper, _ = equation_17()
     return {"derived": derived, "paper": paper, "difference": sp.simplify(derived - paper)}
+
+
+def foundation_cut_on():
+    """The k = 0 root of the belt on a foundation: P2 (64) and the unmoved rotational cut-on.
+
+    Returns
+    -------
+    dict
+        ``"constant"``: the constant term of the derived dispersion relation
+        (:func:`foundation_terms`), factored; it vanishes where ``K = omega^2 mu``
+        (the belt/sidewall resonance, with K = 2 K_s / b: P2 (64) with the belt's
+        mass) and where ``omega^2 = S / rho I`` (the rotational cut-on, whatever K);
+        ``"roots"``: the positive omega that make it zero.
+    """
+    s = symbols()
+    k, w = s["k"], s["omega"]
+    const = sp.factor(foundation_terms()["derived"].subs(k, 0))
+    return {"constant": const, "roots": sp.solve(sp.numer(sp.together(const)), w)}
 
 
 def line_force_solution():
