@@ -142,3 +142,13 @@ def test_tyre_explorer_mode_and_pressure_reach_the_mobility():
     expected = np.abs(coupled.input_mobility(2 * np.pi * ex.f, b, s, m=4))
     np.testing.assert_allclose(ex.lines[0].get_ydata(), expected)
     assert f"m = 4 cuts on at {coupled.cut_on_frequency(b, s, 4):.0f} Hz" in ex.status.value
+
+
+@pytest.mark.parametrize("name", list(widgets.EXPLORERS))
+def test_log_sliders_start_on_their_grid(name):
+    """A browser snaps a log slider's exponent to min + n step: the paper's value must lie on it."""
+    ex = widgets.EXPLORERS[name][2]()
+    for key, c in ex.controls.items():
+        if isinstance(c, W.FloatLogSlider):
+            n = (np.log10(c.value) - c.min) / c.step
+            assert abs(n - round(n)) < 1e-6, (key, c.value, c.min, c.step)

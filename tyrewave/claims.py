@@ -798,6 +798,43 @@ CLAIMS = CLAIMS + (
         "1.5e6 N/m^2 x 2 x 0.15 m",
     ),
     Claim(
+        "P2-5-rigid-body-10Hz", "tyre_test", "P2 section 5.1, Figure 21",
+        "At 10 Hz there is no attenuation around the belt because of rigid body motion (measured).",
+        1.0, "-", "about", ABOUT,
+        lambda: float(np.abs(_coupled.attenuation(_hz(10.0), TABLE_1, SIDEWALL_TABLE_1))),
+        "|a_3 / a_2| at 10 Hz, infinite belt on its sidewalls, 2 bar",
+        "By construction: the infinite belt has no rigid-body motion, and far below the belt/sidewall resonance "
+        "its response is an evanescent near field that does not reach the far side (P2 says the same of its "
+        "Figure 23).",
+    ),
+    Claim(
+        "P2-5-bending-cut-on-110", "tyre_test", "P2 section 5.1, Figure 21",
+        "The bending waves cut on at about 110 Hz (measured, 2 bar).",
+        110.0, "Hz", "about", ABOUT,
+        lambda: _coupled.belt_sidewall_resonance(TABLE_1, SIDEWALL_TABLE_1),
+        "first lossless m = 0 cut-on, 2 bar",
+        _STIFF_SIDEWALL_NOTE,
+    ),
+    Claim(
+        "P2-5-belt-ring-400", "tyre_test", "P2 section 5.1, Figure 21",
+        "The sharp peak at 400 Hz is likely related either to a resonance of the hub, or the belt ring frequency.",
+        400.0, "Hz", "about", ABOUT,
+        lambda: float(np.sqrt(E_X / RHO) / (2 * np.pi * TABLE_1.radius)),
+        "ring frequency of the belt, sqrt(E_x / rho) / (2 pi R), P1 Table 1 (E_x = 3.2e8 N/m^2, rho = 1.6e3 kg/m^3)",
+        "The belt's in-plane ring frequency from P1 Table 1 is 237 Hz, well below the peak: of P2's two readings "
+        "the hub's resonance is the one left.",
+    ),
+    Claim(
+        "P2-5-pad-mass-lowers", "tyre_test", "P2 section 5.1, Figures 18, 20",
+        "The mean point acceleration is dominated by the pad mass, giving a lower value than expected from Figure 18.",
+        1.0, "-", "at_most", 0.0,
+        lambda: _geomean(_coupled.input_accelerance(_hz(np.geomspace(200.0, 600.0, 50)), TABLE_1, SIDEWALL_TABLE_1)
+                         / _coupled.input_accelerance(_hz(np.geomspace(200.0, 600.0, 50)), TABLE_1,
+                                                      SIDEWALL_TABLE_1, pad_mass=0.0)),
+        "geometric mean over 200-600 Hz of |a_1 / F| with the 0.66 kg pad over that of the bare belt (line "
+        "mobility of Figure 18 per width)",
+    ),
+    Claim(
         "P2-5-local-stiffness", "tyre_test", "P2 section 5.1",
         "The estimate under the pad is a reasonable estimate of the measured 3.16e5 N/m.",
         3.16e5, "N/m", "order_of", ORDER_OF,

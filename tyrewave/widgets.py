@@ -37,6 +37,18 @@ def _slider(kind, description, **kw):
     return kind(description=description, style=_STYLE, layout=_LAYOUT, **kw)
 
 
+def _log_slider(description, value, low, high, step=0.01):
+    """A base-10 log slider on which ``value`` lies exactly on the step grid.
+
+    The browser snaps a log slider's exponent to ``min + n step``; were the
+    paper's value off that grid, the page would move it on first render.
+    """
+    e = np.log10(value)
+    lo = e - np.floor((e - np.log10(low)) / step + 1e-9) * step
+    hi = e + np.floor((np.log10(high) - e) / step + 1e-9) * step
+    return _slider(W.FloatLogSlider, description, value=value, base=10, min=lo, max=hi, step=step)
+
+
 def belt_from_controls(tension_kN, shear_stiffness, bending_loss, shear_loss, tension_loss,
                        rotary_inertia_on, base=TABLE_1):
     """The Belt that a set of control values describes."""
@@ -311,8 +323,7 @@ class SidewallExplorer(Explorer):
                               step=0.005, readout_format=".3f"),
             "load": _slider(W.FloatSlider, "Static load F / (P b)", value=0.0, min=-0.95, max=1.0, step=0.05,
                             readout_format=".2f"),
-            "modulus": _slider(W.FloatLogSlider, "Modulus E_s [N/m^2]", value=s.modulus, base=10, min=7,
-                               max=9, step=0.01),
+            "modulus": _log_slider("Modulus E_s [N/m^2]", s.modulus, 1e7, 1e9),
             "thickness_mm": _slider(W.FloatSlider, "Sidewall thickness t_s [mm]", value=s.thickness * 1e3, min=2.0,
                                     max=15.0, step=0.5, readout_format=".1f"),
             # the oblique case of P2 (59)-(62): the belt carries a wave k_x = omega / c_x
@@ -364,9 +375,8 @@ class TyreExplorer(Explorer):
         return {
             "pressure_bar": _pressure_slider(),
             "aspect": _aspect_slider(),
-            "sidewall_bending": _slider(W.FloatLogSlider, "Sidewall bending B_s [N m]",
-                                        value=SIDEWALL_TABLE_1.bending_stiffness, base=10, min=-0.5, max=1.7,
-                                        step=0.01),
+            "sidewall_bending": _log_slider("Sidewall bending B_s [N m]", SIDEWALL_TABLE_1.bending_stiffness,
+                                            0.3, 50.0),
             "m": _slider(W.IntSlider, "Cross-belt mode m", value=0, min=0, max=8, step=2),
         }
 
@@ -396,8 +406,7 @@ class HubExplorer(Explorer):
         return {
             "pressure_bar": _pressure_slider(),
             "aspect": _aspect_slider(),
-            "hub_mass": _slider(W.FloatLogSlider, "Hub mass M [kg]", value=_coupled.HUB_MASS, base=10, min=0.0,
-                                max=2.5, step=0.01),
+            "hub_mass": _log_slider("Hub mass M [kg]", _coupled.HUB_MASS, 1.0, 300.0),
             "pad_mm": _slider(W.FloatSlider, "Pad diameter b_p [mm]", value=_coupled.PAD_DIAMETER * 1e3, min=20.0,
                               max=300.0, step=5.0, readout_format=".0f"),
         }
