@@ -264,3 +264,41 @@ def test_shapes_follow_omega():
     assert coupled.input_mobility(w, TABLE_1, S).shape == w.shape
     assert np.shape(coupled.hub_acceleration_ratio(2 * np.pi * 50.0, S)) == ()
     assert np.shape(coupled.sidewall_stiffness(2 * np.pi * 500.0, TABLE_1, S)) == ()
+
+
+# -- the exact line-force solution: a Fourier integral over k with the sidewall at every k ---------------
+
+
+def test_integral_without_a_sidewall_is_equation_34():
+    """The quadrature (Filon's rule through the poles) against P1 (34), near and far from the force."""
+    w = 2 * np.pi * np.array([400.0, 1000.0, 3000.0])
+    for x in (0.0, 0.3, np.pi * TABLE_1.radius):
+        exact = coupled.transfer_mobility(w, TABLE_1, GHOST, x, model="above", method="integral")
+        assert_allclose(exact, belt.transfer_mobility(w, TABLE_1, x), rtol=5e-3)
+
+
+def test_integral_below_the_ring_frequency_is_the_roots():
+    w = W[F < sw.ring_frequency(S)]
+    assert_allclose(coupled.input_mobility(w, TABLE_1, S, method="integral"), coupled.input_mobility(w, TABLE_1, S))
+
+
+def test_integral_is_passive_and_converged(monkeypatch):
+    w = 2 * np.pi * np.array([360.0, 700.0, 1500.0, 4000.0])
+    Y = coupled.input_mobility(w, TABLE_1, S, method="integral")
+    a = coupled.attenuation(w, TABLE_1, S)
+    assert np.all(Y.real >= 0) and np.all(np.abs(a) <= 1)
+    monkeypatch.setattr(coupled, "_N_LINEAR", 2 * coupled._N_LINEAR)
+    monkeypatch.setattr(coupled, "_N_TAIL", 2 * coupled._N_TAIL)
+    monkeypatch.setattr(coupled, "_K_MAX", 2 * coupled._K_MAX)
+    assert_allclose(coupled.input_mobility(w, TABLE_1, S, method="integral"), Y, rtol=1e-2)
+    assert_allclose(coupled.attenuation(w, TABLE_1, S), a, rtol=2e-2)
+
+
+@pytest.mark.parametrize("call", [
+    lambda: coupled.input_mobility(W, TABLE_1, S, method="residues"),
+    lambda: coupled.attenuation(W, TABLE_1, S, method="exact"),
+    lambda: coupled.attenuation(W, TABLE_1, S, belt_wave_speed=100.0),
+])
+def test_bad_method_is_named(call):
+    with pytest.raises(ValueError, match="method|belt_wave_speed"):
+        call()

@@ -31,6 +31,7 @@ below 100 Hz") are checked as inequalities.
 """
 
 from dataclasses import dataclass, replace
+from functools import lru_cache
 from typing import Callable
 
 import numpy as np
@@ -705,6 +706,13 @@ def _high_frequency_transmission(p_bar):
     return _geomean(_coupled.attenuation(w, *_at(p_bar)))
 
 
+def _attenuation_dips():
+    """Frequencies [Hz] of the local minima of |a_3 / a_2| over 400 Hz - 1 kHz, 2 bar."""
+    f = np.geomspace(400.0, 1000.0, 61)
+    a = np.abs(_coupled.attenuation(_hz(f), TABLE_1, SIDEWALL_TABLE_1))
+    return [float(f[j]) for j in range(1, f.size - 1) if a[j] < a[j - 1] and a[j] < a[j + 1]]
+
+
 def _belt_wave_transfer_share():
     """|K_T| under a free belt wave over |K_T| under the pad (k_x = 0), geometric mean over 600 Hz - 2 kHz."""
     w = _hz(np.geomspace(600.0, 2000.0, 60))
@@ -904,7 +912,29 @@ CLAIMS = CLAIMS + (
         "At higher frequencies the attenuation decreases with increasing pressure (transmission around the belt increases).",
         1.0, "-", "greater", 0.0,
         lambda: _high_frequency_transmission(3.0) / _high_frequency_transmission(0.0),
-        "geometric mean of |a_3 / a_2| over 400 Hz - 1 kHz at 3 bar over that at 0 bar",
+        "geometric mean of |a_3 / a_2| over 400 Hz - 1 kHz at 3 bar over that at 0 bar (exact integral solution)",
+        "The two are equal to 0.2 %: the faster, longer waves at 3 bar lose less per metre through bending but the "
+        "preset's loss factor 0.15 on the tension, which pressure raises, takes it back. With a lossless tension "
+        "3 bar transmits 3.0 times as much over the band, and with the preset 1.5 times as much over 1-3 kHz. "
+        "The fast roots method gives 1.13.",
+    ),
+    Claim(
+        "P2-5-absorber-dip", "tyre_test", "P2 section 5.2, Figure 23",
+        "The dips noted around 500 and 700 Hz correspond to sidewall resonances acting as a vibration absorber: near 700 Hz.",
+        700.0, "Hz", "about", ABOUT,
+        lambda: _attenuation_dips()[0],
+        "the lowest local minimum of |a_3 / a_2| over 400 Hz - 1 kHz, 2 bar, exact integral solution",
+        "",
+    ),
+    Claim(
+        "P2-5-absorber-two-dips", "tyre_test", "P2 section 5.2, Figure 23",
+        "The dips noted around 500 and 700 Hz (two dips).",
+        2.0, "-", "at_least", 0.0,
+        lambda: float(len(_attenuation_dips())),
+        "number of local minima of |a_3 / a_2| over 400 Hz - 1 kHz, 2 bar",
+        "The model has one dip in the band, at 662 Hz, where the sidewall's stiffness under the belt's wave has a "
+        "resonance (its |K_s| peaks at 643 Hz): the absorber P2 describes. It has no second one near 500 Hz; "
+        "P2's lossless tension-limit sidewall has sharper and more resonances than the damped one with bending.",
     ),
     Claim(
         "P2-5-cavity-220", "tyre_test", "P2 section 5.2, Figure 24",
@@ -946,6 +976,12 @@ def _figure_ratio():
     return np.abs(longitudinal) / np.abs(tension)
 
 
+@lru_cache(maxsize=None)
+def _model_value(claim):
+    """The model's value of a claim, computed once per process (the claims are frozen and deterministic)."""
+    return float(claim.model())
+
+
 def ledger(chapter=None):
     """Evaluate the claims (all, or one chapter's) and compute their verdicts.
 
@@ -956,7 +992,7 @@ def ledger(chapter=None):
     out = []
     for c in CLAIMS:
         if chapter is None or c.chapter == chapter:
-            v = float(c.model())
+            v = _model_value(c)
             ok, dev = _judge(c, v)
             out.append(Verdict(c, v, bool(ok), dev))
     return out

@@ -52,7 +52,7 @@ from . import sidewall as _sidewall
 from .parameters import belt_tension_from_pressure
 
 __all__ = [
-    "MODELS", "HUB_MASS", "PAD_DIAMETER", "PAD_MASS", "Options", "at_pressure", "sidewall_stiffness",
+    "MODELS", "METHODS", "HUB_MASS", "PAD_DIAMETER", "PAD_MASS", "Options", "at_pressure", "sidewall_stiffness",
     "wavenumbers", "input_mobility", "transfer_mobility", "winkler_resonance", "cut_on_frequencies",
     "cut_on_frequency",
     "belt_sidewall_resonance", "gap_frequencies", "attenuation", "pad_stiffness", "hub_acceleration_ratio",
@@ -222,24 +222,115 @@ def wavenumbers(omega, belt, sidewall, *, m=0, **options):
     return _belt.wavenumbers(omega, belt, m=m, sidewall_stiffness=Ks)
 
 
-def transfer_mobility(omega, belt, sidewall, x, *, m=0, **options):
+METHODS = ("roots", "integral")
+
+#: Wavenumber grid of the Fourier integral, in units of the free belt's |k_1|: linear to
+#: ``_K_LINEAR`` with ``_N_LINEAR`` points (through the poles), then geometric to ``_K_MAX``.
+_K_LINEAR, _N_LINEAR, _K_MAX, _N_TAIL = 4.0, 6000, 200.0, 2000
+
+
+def _cos_transform(k, f, x):
+    """``int f(k) cos(k x) dk`` over the grid k, f linear between nodes: Filon's rule (exact for the cosine).
+
+    Stable for any ``h x``: the interval terms are written with half-angle sines.
+    """
+    a, b, h = k[:-1], k[1:], np.diff(k)
+    fa, fb = f[:-1], f[1:]
+    if x == 0:
+        return np.sum(0.5 * (fa + fb) * h)
+    c, sh = np.cos(0.5 * (a + b) * x), np.sin(0.5 * h * x)
+    d_sin = 2 * c * sh / x  # sin(b x) - sin(a x), over x
+    d_cos = -2 * np.sin(0.5 * (a + b) * x) * sh / x**2  # (cos(b x) - cos(a x)) / x^2
+    return np.sum(fa * d_sin + (fb - fa) / h * (h * np.sin(b * x) / x + d_cos))
+
+
+def _integral_mobility(w, belt, sidewall, m, xs, bending):
+    """``b w_dot_m(x) / F_0`` at one frequency by the Fourier integral over k, the sidewall at each k.
+
+    The belt's equations (P1 (3)-(7), (9)) for ``w = W exp(-i k x)`` with the modal foundation
+    ``K(k)`` give ``D(k) W = p``, ``D = k^2 G + N k^2 - omega^2 mu + K(k)`` with
+    ``G = (B k^2 - omega^2 rho I) / (1 + (B k^2 - omega^2 rho I) / S)``; D is even in k, so
+    ``w(x) = (1 / pi) int_0^inf cos(k x) / D(k) dk`` per unit p.
+    """
+    from .conventions import beam_moduli
+
+    B, sx, N = beam_moduli(belt.bending_stiffness, belt.shear_stiffness, belt.tension, belt.bending_loss_factor,
+                           belt.shear_loss_factor, belt.tension_loss_factor)
+    k1 = float(np.abs(_belt.wavenumbers(w, belt, m=m)[0]))
+    k = np.concatenate([np.linspace(0.0, _K_LINEAR * k1, _N_LINEAR, endpoint=False),
+                        np.geomspace(_K_LINEAR * k1, _K_MAX * k1, _N_TAIL)])
+    Ks = _sidewall.straight_stiffness(np.full(k.shape, w), sidewall, kx=k, bending=bending)[0]
+    Ks = np.where((Ks.imag < 0) & (Ks.imag > -1e-9 * np.abs(Ks)), Ks.real + 0j, Ks)
+    K, _ = _crossbelt.modal_stiffness(np.full(k.shape, w), belt, m, sidewall_stiffness=Ks)
+    R = B * k**2 - w**2 * belt.rotary_inertia
+    D = k**2 * R / (1 + sx * R) + N * k**2 - w**2 * belt.mass_per_area + K
+    f = 1.0 / D
+    return np.array([1j * w * _cos_transform(k, f, abs(float(x))) / np.pi for x in xs]) * _crossbelt.modal_force(m)
+
+
+def transfer_mobility(omega, belt, sidewall, x, *, m=0, method="roots", **options):
     """Modal mobility ``b w_dot_m(x) / F_0`` of the belt on its sidewalls, P1 (34), (47)-(49) [m s^-1 / (N m^-1)].
 
     For m = 0 the velocity at x per line force per unit width of a line-excited
     belt (P2 Figure 16); for even m > 0 the mode's share of a point force on the
     midline (twice the line mobility of the mode, P1 (49)).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``>= 0``.
+    belt, sidewall : Belt, Sidewall
+    x : float
+        Distance from the force along the belt [m].
+    m : int
+        Cross-belt mode order.
+    method : {"roots", "integral"}
+        ``"roots"``: P1 (34) with the roots of the dispersion relation on the
+        K_s of :func:`sidewall_stiffness` (the sidewall at the belt wave's own
+        wavenumber, for every wave): fast. ``"integral"``: the line-force
+        problem solved exactly with the sidewall of P2 section 3 taken at every
+        wavenumber k of the belt's response, a Fourier integral over k per
+        frequency (Filon's rule on a grid through the poles): the reference
+        solution above the ring frequency, some 20 ms a frequency. Below the
+        ring frequency the sidewall does not depend on k and both are (34).
+    **options
+        See :class:`Options` (``belt_wave_speed`` only with ``"roots"``).
     """
-    Ks = sidewall_stiffness(omega, belt, sidewall, m=m, **options)
-    return _crossbelt.modal_mobility(omega, belt, m, x, sidewall_stiffness=Ks)
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    opt = _options(options)
+    if method == "roots":
+        Ks = sidewall_stiffness(omega, belt, sidewall, m=m, **options)
+        return _crossbelt.modal_mobility(omega, belt, m, x, sidewall_stiffness=Ks)
+    if opt.belt_wave_speed is not None:
+        raise ValueError("belt_wave_speed applies to method='roots'; the integral takes the sidewall at every k")
+    return _mobility_integral(omega, belt, sidewall, m, [x], opt)[..., 0]
 
 
-def input_mobility(omega, belt, sidewall, *, m=0, **options):
+def _mobility_integral(omega, belt, sidewall, m, xs, opt):
+    """The integral method at the distances xs: shape omega.shape + (len(xs),)."""
+    w = _validate.frequency(omega)
+    m = _validate.mode_order(m)
+    xs = [float(_validate.position(x)) for x in xs]
+    Ks, above = _solve(w, belt, sidewall, m, opt, kx=np.zeros(w.shape))  # which frequencies are "above"
+    out = np.empty(w.shape + (len(xs),), dtype=complex)
+    below = ~above
+    if np.any(below):
+        out[below] = np.stack([_crossbelt.modal_mobility(w[below], belt, m, x, sidewall_stiffness=Ks[below])
+                               for x in xs], axis=-1)
+    flat = out.reshape(-1, len(xs))
+    for i in np.flatnonzero(above.ravel()):
+        flat[i] = _integral_mobility(float(w.ravel()[i]), belt, sidewall, m, xs, opt.bending)
+    return out
+
+
+def input_mobility(omega, belt, sidewall, *, m=0, method="roots", **options):
     """Input mobility of mode m of the belt on its sidewalls, P2 Figure 18 [m s^-1 / (N m^-1)].
 
     :func:`transfer_mobility` at x = 0; ``Re >= 0`` with damping (passive).
     Below the belt/sidewall resonance it is a stiffness (phase near +90 deg).
     """
-    return transfer_mobility(omega, belt, sidewall, 0.0, m=m, **options)
+    return transfer_mobility(omega, belt, sidewall, 0.0, m=m, method=method, **options)
 
 
 def winkler_resonance(belt, sidewall):
@@ -338,7 +429,7 @@ def gap_frequencies(sidewall):
     return float(brentq(phase, f_hi / 2 if f_hi > 1 else 1e-3, f_hi)), float(_sidewall.ring_frequency(sidewall))
 
 
-def attenuation(omega, belt, sidewall, *, distance=None, **options):
+def attenuation(omega, belt, sidewall, *, distance=None, method="integral", **options):
     """The acceleration ratio a_3 / a_2 around the belt, P2 Figures 21-23 [-].
 
     The m = 0 (line-excited) infinite belt on its sidewalls: the transfer
@@ -355,6 +446,10 @@ def attenuation(omega, belt, sidewall, *, distance=None, **options):
     belt, sidewall : Belt, Sidewall
     distance : float, optional
         Distance around the belt from the line force to a_3 [m]; a_2 is beside it.
+    method : {"integral", "roots"}
+        See :func:`transfer_mobility`. The far side is where the two differ most
+        (up to some 60 % above the ring frequency), so the exact integral is the
+        default; ``"roots"`` is the fast approximation the explorers use.
     **options
         See :class:`Options`.
 
@@ -364,6 +459,14 @@ def attenuation(omega, belt, sidewall, *, distance=None, **options):
     """
     x = np.pi * belt.radius if distance is None else _validate.position(distance)
     omega = _validate.frequency(omega, allow_zero=False)
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    if method == "integral":
+        opt = _options(options)
+        if opt.belt_wave_speed is not None:
+            raise ValueError("belt_wave_speed applies to method='roots'; the integral takes the sidewall at every k")
+        Y = _mobility_integral(omega, belt, sidewall, 0, [0.0, x], opt)
+        return Y[..., 1] / Y[..., 0]
     Ks = sidewall_stiffness(omega, belt, sidewall, **options)
     Y0 = _belt.input_mobility(omega, belt, sidewall_stiffness=Ks)
     return _belt.transfer_mobility(omega, belt, x, sidewall_stiffness=Ks) / Y0

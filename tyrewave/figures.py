@@ -27,7 +27,7 @@ __all__ = [
     "sidewall_stiffness_spectrum", "frequency_axis", "BELT_WAVE_SPEED",
     "coupled_sidewall_stiffness", "p2_fig17", "p2_fig18", "p2_fig20", "p2_fig21", "p2_fig22", "p2_fig23",
     "p2_fig24", "p2_fig25", "p2_attenuation", "p2_hub", "MEASURED_PAD_STIFFNESS", "coupled_mobility",
-    "tyre_transmission",
+    "tyre_transmission", "coupled_methods",
 ]
 
 #: Line styles of the papers' captions: solid, long dash, short dash, dash-dot, dotted.
@@ -684,17 +684,47 @@ def coupled_mobility(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, m=0, pr
                       ylim=(1e-8, 1e-2))
 
 
+def coupled_methods(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1):
+    """The two solutions of the line-excited belt on its straightened sidewalls, side by side.
+
+    Panel 0: |input mobility| [m s^-1 / (N m^-1)]; panel 1: |a_3 / a_2| at pi R [-].
+    ``"integral"``: the sidewall taken at every wavenumber of the belt's response (exact);
+    ``"roots"``: the sidewall at the belt wave's own wavenumber, for both waves (fast);
+    and P2's choice, the sidewall under a 100 m/s belt wave.
+    """
+    f = frequency_axis(_sidewall.ring_frequency(sidewall), 5000.0, 120) if f is None else np.asarray(f, dtype=float)
+    w = 2 * np.pi * f
+    unit = "m/s/(N/m)"
+    Yi = _coupled.input_mobility(w, belt, sidewall, model="above", method="integral")
+    Yr = _coupled.input_mobility(w, belt, sidewall, model="above")
+    Yc = _coupled.input_mobility(w, belt, sidewall, model="above", belt_wave_speed=BELT_WAVE_SPEED)
+    att = lambda **kw: np.abs(_coupled.attenuation(w, belt, sidewall, model="above", **kw))
+    curves = (
+        Curve("input mobility, integral (exact)", unit, np.abs(Yi), _style(SOLID)),
+        Curve("input mobility, roots (fixed point)", unit, np.abs(Yr), _style(DASHED)),
+        Curve("input mobility, roots, belt wave 100 m/s (P2)", unit, np.abs(Yc), _style(DOTTED, "0.45")),
+        Curve("a3 / a2, integral (exact)", "-", att(method="integral"), _style(SOLID), panel=1),
+        Curve("a3 / a2, roots (fixed point)", "-", att(method="roots"), _style(DASHED), panel=1),
+        Curve("a3 / a2, roots, belt wave 100 m/s (P2)", "-", att(method="roots", belt_wave_speed=BELT_WAVE_SPEED),
+              _style(DOTTED, "0.45"), panel=1),
+    )
+    return FigureSpec("coupled-methods", "Two solutions of the belt on its straightened sidewalls", "frequency_Hz", f,
+                      curves, "Frequency [Hz]", "|Y| [m s$^{-1}$ / (N m$^{-1}$)], |a$_3$ / a$_2$| [-]", panels=2,
+                      panel_titles=("input mobility per width", "a3 / a2 at half the circumference"))
+
+
 def tyre_transmission(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, pressure_bar=2.0,
-                      hub_mass=_coupled.HUB_MASS, pad_diameter=_coupled.PAD_DIAMETER):
+                      hub_mass=_coupled.HUB_MASS, pad_diameter=_coupled.PAD_DIAMETER, method="integral"):
     """Around the belt and to the hub at one pressure: |a_3 / a_2|, |a_4 / a_1| (66) and the whole belt's hub force.
 
-    The hub explorer's figure: every curve a ratio [-].
+    The hub explorer's figure (with the fast ``method="roots"`` for a_3 / a_2): every curve a ratio [-].
     """
     f = frequency_axis(10.0, 1000.0, 300) if f is None else np.asarray(f, dtype=float)
     w = 2 * np.pi * f
     b, s = _coupled.at_pressure(belt, sidewall, pressure_bar * BAR)
     curves = (
-        Curve("a3 / a2 around the belt (infinite belt)", "-", np.abs(_coupled.attenuation(w, b, s)), _style(SOLID)),
+        Curve("a3 / a2 around the belt (infinite belt)", "-", np.abs(_coupled.attenuation(w, b, s, method=method)),
+              _style(SOLID)),
         Curve("a4 / a1 hub per pad (66)", "-", np.abs(_coupled.hub_acceleration_ratio(
             w, s, hub_mass=hub_mass, pad_diameter=pad_diameter)), _style(DASHED)),
         Curve("F_hub / F through the whole belt, hub held", "-", np.abs(_coupled.hub_force_ratio(w, b, s)),

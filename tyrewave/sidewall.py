@@ -351,8 +351,10 @@ def out_of_plane_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact")
         displacement, under ``exp(+i omega t)``; ``K_Q -> N_y / l_s`` statically.
     """
     if form == "exact":
-        K = out_of_plane_stiffness_matrix(omega, sidewall, theta=theta, kx=kx)
-        return K[..., 0, 0], K[..., 1, 0]
+        # the first column of out_of_plane_stiffness_matrix: the belt edge displaced, the hub held
+        k, B, N, l = _strip(omega, sidewall, theta, kx)
+        col0 = _strip_forces(k, B, N, l, kx, np.array([1.0, 0.0]))
+        return col0[..., 0], -col0[..., 1]
     if form == "paper":
         k, B, N, l = _strip(omega, sidewall, theta, kx)
         k1, ke = k[..., 0], 1j * k[..., 1]  # k_2 = -i k_e

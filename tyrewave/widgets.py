@@ -415,7 +415,7 @@ class HubExplorer(Explorer):
         v = self.values()
         s = _tyre_sidewall(v["pressure_bar"], v["aspect"])
         return TABLE_1, {"sidewall": s, "pressure_bar": v["pressure_bar"], "hub_mass": v["hub_mass"],
-                         "pad_diameter": v["pad_mm"] / 1e3}
+                         "pad_diameter": v["pad_mm"] / 1e3, "method": "roots"}
 
     def parameter_lines(self):
         s = self.figure_args()[1]["sidewall"]
@@ -427,7 +427,8 @@ class HubExplorer(Explorer):
         hop = _coupled.wheel_hop_frequency(s, hub_mass=kwargs["hub_mass"], pad_diameter=kwargs["pad_diameter"])
         K = _coupled.local_stiffness(b, s, pad_diameter=kwargs["pad_diameter"])["sidewalls"]
         return (f"wheel hop {hop:.1f} Hz, stiffness under the pad 2 b<sub>p</sub> K<sub>s</sub> = {K:.3g} N/m, "
-                f"belt/sidewall resonance {_coupled.belt_sidewall_resonance(b, s):.0f} Hz")
+                f"belt/sidewall resonance {_coupled.belt_sidewall_resonance(b, s):.0f} Hz; "
+                "a<sub>3</sub>/a<sub>2</sub> by the fast roots method")
 
 
 def tyre_explorer():
