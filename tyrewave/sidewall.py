@@ -332,8 +332,9 @@ def out_of_plane_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact")
     sidewall : Sidewall
     theta : float, optional
         Sidewall angle (sets the tension N_y = P l_s / (2 theta)); theta_0 by default.
-    kx : float
-        Belt wavenumber along the tyre [rad/m] (oblique waves, P2 (59)-(60)).
+    kx : array_like
+        Belt wavenumber along the tyre [rad/m], real, scalar or broadcastable
+        with omega (oblique waves, P2 (59)-(60)).
     form : {"exact", "paper"}
         ``"exact"``: the pinned strip solved directly: four waves (both roots, both
         directions), w = 1 and zero moment at the belt edge, w = 0 and zero moment at
