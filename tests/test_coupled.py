@@ -240,6 +240,7 @@ def test_input_accelerance_limits():
 @pytest.mark.parametrize("call, match", [
     (lambda: coupled.at_pressure(TABLE_1, S, -1.0), "pressure"),
     (lambda: coupled.at_pressure(TABLE_1, S, np.nan), "pressure"),
+    (lambda: coupled.at_pressure(TABLE_1, S, "two bar"), "pressure"),
     (lambda: coupled.sidewall_stiffness(W, TABLE_1, S, model="middle"), "model"),
     (lambda: coupled.sidewall_stiffness(W, TABLE_1, S, belt_wave_speed=0.0), "belt_wave_speed"),
     (lambda: coupled.sidewall_stiffness(0.0, TABLE_1, S, model="above"), "omega"),

@@ -17,9 +17,9 @@ Two sidewall models, and the switch between them (``model``):
   oblique waves (59)-(62): the belt wave ``exp(-i k_x x)`` drives the sidewall
   with the trace wavenumber k_x. For a wave of the belt, k_x is that wave's own
   wavenumber, which depends on K_s: the pair is solved as a fixed point
-  (k_x -> K_s(k_x) -> root 1 of the belt with that K_s -> k_x), which
-  converges in a few steps because the sidewall changes the belt's wavenumber
-  by at most some ten per cent. ``belt_wave_speed`` replaces the fixed point
+  (k_x -> K_s(k_x) -> root 1 of the belt with that K_s -> k_x), solved by the
+  secant method in a few steps: the sidewall changes the belt's wavenumber by
+  a few per cent. ``belt_wave_speed`` replaces the fixed point
   by P2's own choice k_x = omega / c_x (c_x = 100 m/s in its Figures 14, 15).
 * ``"switch"`` (default): "below" up to the ring frequency (28), "above"
   from it, as P2 does. Neither holds between the first across-sidewall
@@ -35,6 +35,14 @@ dispersion relation per frequency, as in P1. A mode below its cut-on (the
 free belt's root 1 decays faster than it turns, |Im k| > |Re k|) has no
 travelling wave; it moves nearly in phase over its decay length, as at its
 cut-on, and the sidewall is taken at k_x = 0 there.
+
+The fixed point makes the dispersion relation (P2 Figure 17) and a fast
+mobility (``method="roots"``). The line-force problem is also solved exactly
+(``method="integral"``): a Fourier integral over the wavenumber k of the belt's
+response, with the straightened sidewall taken at every k. Near the force the
+two agree within some ten per cent above 600 Hz; half the circumference away
+they differ by up to a factor of three, so :func:`attenuation` uses the
+integral by default.
 
 Under a pad the belt moves in phase over the pad's length (k_x = 0): the
 sidewalls there are a two-port between the belt and the hub (:func:`pad_stiffness`),
@@ -108,7 +116,10 @@ def at_pressure(belt, sidewall, pressure):
     not change with pressure. At 2 bar this gives N_x = 6.0e4 N/m (Table 1:
     5.9e4) and N_y = 1.86e4 N/m (the preset: 2.0e4).
     """
-    p = float(pressure)
+    try:
+        p = float(pressure)
+    except (TypeError, ValueError):
+        raise ValueError(f"pressure must be a gauge pressure >= 0 [Pa], got {pressure!r}") from None
     if not np.isfinite(p) or p < 0:
         raise ValueError(f"pressure must be a finite gauge pressure >= 0 [Pa], got {pressure!r}")
     s = replace(sidewall, pressure=p)
@@ -122,6 +133,11 @@ def _options(options):
     return options if isinstance(options, Options) else Options(**options)
 
 
+def _passive(Ks):
+    """K_s with the round-off of a lossless sidewall cleared from Im K_s (it must not look active)."""
+    return np.where((Ks.imag < 0) & (Ks.imag > -1e-9 * np.abs(Ks)), Ks.real + 0j, Ks)
+
+
 def _above(w, belt, sidewall, m, opt, kx=None):
     """K_s above the ring frequency on the angular frequencies w (> 0), and the k_x it was taken at.
 
@@ -129,10 +145,7 @@ def _above(w, belt, sidewall, m, opt, kx=None):
     per frequency by the secant method from the free belt's wave (plain substitution can fall into a
     two-cycle near a mode's cut-on, where root 1 turns from evanescent to travelling).
     """
-    def straight(q):
-        Ks = _sidewall.straight_stiffness(w, sidewall, kx=q, bending=opt.bending)[0]
-        # a lossless sidewall: clear the round-off in Im K_s (it must not look active)
-        return np.where((Ks.imag < 0) & (Ks.imag > -1e-9 * np.abs(Ks)), Ks.real + 0j, Ks)
+    straight = lambda q: _passive(_sidewall.straight_stiffness(w, sidewall, kx=q, bending=opt.bending)[0])
 
     if kx is not None:
         return straight(kx), np.broadcast_to(kx, w.shape)
@@ -259,8 +272,7 @@ def _integral_mobility(w, belt, sidewall, m, xs, bending):
     k1 = float(np.abs(_belt.wavenumbers(w, belt, m=m)[0]))
     k = np.concatenate([np.linspace(0.0, _K_LINEAR * k1, _N_LINEAR, endpoint=False),
                         np.geomspace(_K_LINEAR * k1, _K_MAX * k1, _N_TAIL)])
-    Ks = _sidewall.straight_stiffness(np.full(k.shape, w), sidewall, kx=k, bending=bending)[0]
-    Ks = np.where((Ks.imag < 0) & (Ks.imag > -1e-9 * np.abs(Ks)), Ks.real + 0j, Ks)
+    Ks = _passive(_sidewall.straight_stiffness(np.full(k.shape, w), sidewall, kx=k, bending=bending)[0])
     K, _ = _crossbelt.modal_stiffness(np.full(k.shape, w), belt, m, sidewall_stiffness=Ks)
     R = B * k**2 - w**2 * belt.rotary_inertia
     D = k**2 * R / (1 + sx * R) + N * k**2 - w**2 * belt.mass_per_area + K
