@@ -278,6 +278,13 @@ def test_integral_without_a_sidewall_is_equation_34():
         assert_allclose(exact, belt.transfer_mobility(w, TABLE_1, x), rtol=5e-3)
 
 
+@pytest.mark.parametrize("m", (2, 6))
+def test_integral_of_a_cross_belt_mode_without_a_sidewall_is_p1(m):
+    w = 2 * np.pi * np.array([400.0, 2000.0])
+    exact = coupled.input_mobility(w, TABLE_1, GHOST, m=m, model="above", method="integral")
+    assert_allclose(exact, coupled._crossbelt.modal_mobility(w, TABLE_1, m), rtol=5e-3)
+
+
 def test_integral_below_the_ring_frequency_is_the_roots():
     w = W[F < sw.ring_frequency(S)]
     assert_allclose(coupled.input_mobility(w, TABLE_1, S, method="integral"), coupled.input_mobility(w, TABLE_1, S))

@@ -550,12 +550,16 @@ def p2_fig17(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, modes=(0, 2, 4,
                       bands=_gap_band(sidewall))
 
 
-def p2_fig18(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, modes=(0, 2, 4, 6), **options):
-    """P2 Figure 18: input mobility moduli of the line-excited belt on its sidewalls, m = 0, 2, 4, 6."""
+def p2_fig18(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, modes=(0, 2, 4, 6), method="integral", **options):
+    """P2 Figure 18: input mobility moduli of the line-excited belt on its sidewalls, m = 0, 2, 4, 6.
+
+    Above the ring frequency the exact solution (``method="integral"``) by default.
+    """
     f = frequency_axis() if f is None else np.asarray(f, dtype=float)
     w = 2 * np.pi * f
     curves = tuple(
-        Curve(f"m = {m}", "m/s/(N/m)", np.abs(_coupled.input_mobility(w, belt, sidewall, m=m, **options)),
+        Curve(f"m = {m}", "m/s/(N/m)", np.abs(_coupled.input_mobility(w, belt, sidewall, m=m, method=method,
+                                                                      **options)),
               _style(*MODE_STYLES.get(m, (SOLID, "0.5"))))
         for m in modes
     )
