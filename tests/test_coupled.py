@@ -252,6 +252,8 @@ def test_input_accelerance_limits():
     (lambda: coupled.hub_acceleration_ratio(W, S, hub_mass=-30.0), "hub_mass"),
     (lambda: coupled.wheel_hop_frequency(S, hub_mass=np.nan), "hub_mass"),
     (lambda: coupled.input_accelerance(W, TABLE_1, S, pad_mass=-1.0), "pad_mass"),
+    (lambda: coupled.band_attenuation(TABLE_1, S, 1000.0, 400.0), "band"),
+    (lambda: coupled.pad_stiffness(W, S, model="middle"), "model"),
 ])
 def test_bad_input_is_named(call, match):
     with pytest.raises(ValueError, match=match):

@@ -702,8 +702,7 @@ def _accelerance_peak(f_lo=30.0, f_hi=400.0):
 
 
 def _high_frequency_transmission(p_bar):
-    w = _hz(np.geomspace(400.0, 1000.0, 60))
-    return _geomean(_coupled.attenuation(w, *_at(p_bar)))
+    return _coupled.band_attenuation(*_at(p_bar), 400.0, 1000.0)
 
 
 def _attenuation_dips():

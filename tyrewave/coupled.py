@@ -64,7 +64,7 @@ __all__ = [
     "wavenumbers", "input_mobility", "transfer_mobility", "winkler_resonance", "cut_on_frequencies",
     "cut_on_frequency",
     "belt_sidewall_resonance", "gap_frequencies", "attenuation", "pad_stiffness", "hub_acceleration_ratio",
-    "wheel_hop_frequency", "input_accelerance", "local_stiffness", "hub_force_ratio",
+    "wheel_hop_frequency", "input_accelerance", "local_stiffness", "hub_force_ratio", "band_attenuation",
 ]
 
 MODELS = ("switch", "below", "above")
@@ -176,18 +176,20 @@ def _above(w, belt, sidewall, m, opt, kx=None):
                        f"(largest residual {np.max(np.abs(h) / scale):.2g})")
 
 
+def _regimes(omega, sidewall, model):
+    """Validated angular frequencies and the mask of those on the straightened sidewall ("above")."""
+    if model not in MODELS:
+        raise ValueError(f"model must be one of {MODELS}, got {model!r}")
+    w = _validate.frequency(omega, allow_zero=(model != "above"))
+    if model == "switch":
+        return w, w >= 2 * np.pi * _sidewall.ring_frequency(sidewall)
+    return w, np.full(w.shape, model == "above")
+
+
 def _solve(omega, belt, sidewall, m, opt, *, kx=None):
     """K_s on omega under the options, and a mask of the frequencies on the "above" model."""
-    w = _validate.frequency(omega)
+    w, above = _regimes(omega, sidewall, opt.model)
     m = _validate.mode_order(m)
-    f_ring = _sidewall.ring_frequency(sidewall)
-    if opt.model == "below":
-        above = np.zeros(w.shape, dtype=bool)
-    elif opt.model == "above":
-        w = _validate.frequency(omega, allow_zero=False)
-        above = np.ones(w.shape, dtype=bool)
-    else:
-        above = w >= 2 * np.pi * f_ring
     Ks = np.empty(w.shape, dtype=complex)
     Ks[~above] = _sidewall.dynamic_stiffness(w[~above], sidewall)
     if np.any(above):
@@ -321,14 +323,14 @@ def transfer_mobility(omega, belt, sidewall, x, *, m=0, method="roots", **option
 
 def _mobility_integral(omega, belt, sidewall, m, xs, opt):
     """The integral method at the distances xs: shape omega.shape + (len(xs),)."""
-    w = _validate.frequency(omega)
+    w, above = _regimes(omega, sidewall, opt.model)
     m = _validate.mode_order(m)
     xs = [float(_validate.position(x)) for x in xs]
-    Ks, above = _solve(w, belt, sidewall, m, opt, kx=np.zeros(w.shape))  # which frequencies are "above"
     out = np.empty(w.shape + (len(xs),), dtype=complex)
     below = ~above
-    if np.any(below):
-        out[below] = np.stack([_crossbelt.modal_mobility(w[below], belt, m, x, sidewall_stiffness=Ks[below])
+    if np.any(below):  # the curved sidewall does not depend on k: (34) is exact
+        Ks = _sidewall.dynamic_stiffness(w[below], sidewall)
+        out[below] = np.stack([_crossbelt.modal_mobility(w[below], belt, m, x, sidewall_stiffness=Ks)
                                for x in xs], axis=-1)
     flat = out.reshape(-1, len(xs))
     for i in np.flatnonzero(above.ravel()):
@@ -484,11 +486,38 @@ def attenuation(omega, belt, sidewall, *, distance=None, method="integral", **op
     return _belt.transfer_mobility(omega, belt, x, sidewall_stiffness=Ks) / Y0
 
 
+def band_attenuation(belt, sidewall, f_low, f_high, *, n=60, **kwargs):
+    """Geometric mean of |a_3 / a_2| over a frequency band [-], n frequencies spaced logarithmically.
+
+    The band's typical transmission round the belt, for comparing pressures or
+    parameters past the ring frequency's resonances; keywords as for :func:`attenuation`.
+    """
+    f_low, f_high = float(f_low), float(f_high)
+    if not (np.isfinite(f_low) and np.isfinite(f_high) and 0 < f_low < f_high):
+        raise ValueError(f"the band must satisfy 0 < f_low < f_high [Hz], got {f_low!r}, {f_high!r}")
+    a = attenuation(2 * np.pi * np.geomspace(f_low, f_high, n), belt, sidewall, **kwargs)
+    return float(np.exp(np.mean(np.log(np.abs(a)))))
+
+
 def _pad(pad_diameter):
     d = float(pad_diameter)
     if not np.isfinite(d) or d <= 0:
         raise ValueError(f"pad_diameter must be a positive length [m], got {pad_diameter!r}")
     return d
+
+
+def _two_port(omega, sidewall, model, bending):
+    """Validated omega and the per-length input, transfer and hub-end stiffness of one sidewall at k_x = 0 [N/m^2]."""
+    w, above = _regimes(omega, sidewall, model)
+    K_in = np.empty(w.shape, complex)
+    K_tr = np.empty(w.shape, complex)
+    K_in[~above] = _sidewall.dynamic_stiffness(w[~above], sidewall)
+    K_tr[~above] = _sidewall.dynamic_stiffness(0.0, sidewall)
+    K_hub = K_tr.copy()
+    if np.any(above):
+        K_in[above], K_tr[above] = _sidewall.straight_stiffness(w[above], sidewall, kx=0.0, bending=bending)
+        K_hub[above] = K_in[above]
+    return w, K_in, K_tr, K_hub
 
 
 def pad_stiffness(omega, sidewall, *, pad_diameter=PAD_DIAMETER, model="switch", bending=True):
@@ -512,20 +541,16 @@ def pad_stiffness(omega, sidewall, *, pad_diameter=PAD_DIAMETER, model="switch",
         Force at the pad, force delivered to the hub (per unit pad
         displacement, hub held) and the hub end's own stiffness [N/m].
     """
-    opt = Options(model=model, bending=bending)
     d = _pad(pad_diameter)
-    w = _validate.frequency(omega, allow_zero=(model != "above"))
-    above = np.ones(w.shape, bool) if model == "above" else (
-        np.zeros(w.shape, bool) if model == "below" else w >= 2 * np.pi * _sidewall.ring_frequency(sidewall))
-    K_in = np.empty(w.shape, complex)
-    K_tr = np.empty(w.shape, complex)
-    K_in[~above] = _sidewall.dynamic_stiffness(w[~above], sidewall)
-    K_tr[~above] = _sidewall.dynamic_stiffness(0.0, sidewall)
-    K_hub = K_tr.copy()
-    if np.any(above):
-        K_in[above], K_tr[above] = _sidewall.straight_stiffness(w[above], sidewall, kx=0.0, bending=opt.bending)
-        K_hub[above] = K_in[above]
-    return 2 * d * K_in, 2 * d * K_tr, 2 * d * K_hub
+    _, *K = _two_port(omega, sidewall, model, bending)
+    return tuple(2 * d * k for k in K)
+
+
+def _hub_mass(hub_mass):
+    M = float(hub_mass)
+    if not np.isfinite(M) or M <= 0:
+        raise ValueError(f"hub_mass must be a positive mass [kg], got {hub_mass!r}")
+    return M
 
 
 def hub_acceleration_ratio(omega, sidewall, *, hub_mass=HUB_MASS, pad_diameter=PAD_DIAMETER, model="switch",
@@ -539,12 +564,9 @@ def hub_acceleration_ratio(omega, sidewall, *, hub_mass=HUB_MASS, pad_diameter=P
     errata). The wheel hop is the hub's resonance on the stiffness under the
     pad, :func:`wheel_hop_frequency`.
     """
-    M = float(hub_mass)
-    if not np.isfinite(M) or M <= 0:
-        raise ValueError(f"hub_mass must be a positive mass [kg], got {hub_mass!r}")
-    w = _validate.frequency(omega, allow_zero=(model != "above"))
-    _, K_tr, K_hub = pad_stiffness(w, sidewall, pad_diameter=pad_diameter, model=model, bending=bending)
-    return K_tr / (K_hub - w**2 * M)
+    M, d = _hub_mass(hub_mass), _pad(pad_diameter)
+    w, _, K_tr, K_hub = _two_port(omega, sidewall, model, bending)
+    return 2 * d * K_tr / (2 * d * K_hub - w**2 * M)
 
 
 def hub_force_ratio(omega, belt, sidewall, *, model="switch", bending=True):
@@ -560,16 +582,13 @@ def hub_force_ratio(omega, belt, sidewall, *, model="switch", bending=True):
     1 statically (all the force reaches the hub), resonant at the belt/sidewall
     resonance: the peak P2 says Figure 25 includes, which the pad's two-port (66) lacks.
     """
-    w = _validate.frequency(omega, allow_zero=(model != "above"))
-    K_in, K_tr, _ = pad_stiffness(w, sidewall, pad_diameter=1.0, model=model, bending=bending)  # 2 K per length
-    return K_tr / (K_in - w**2 * belt.mass_per_area * belt.width)
+    w, K_in, K_tr, _ = _two_port(omega, sidewall, model, bending)
+    return 2 * K_tr / (2 * K_in - w**2 * belt.mass_per_area * belt.width)
 
 
 def wheel_hop_frequency(sidewall, *, hub_mass=HUB_MASS, pad_diameter=PAD_DIAMETER):
     """The wheel-hop resonance, ``2 b_p Re K_s(0) = omega^2 M`` (P2 section 5.2) [Hz]."""
-    M = float(hub_mass)
-    if not np.isfinite(M) or M <= 0:
-        raise ValueError(f"hub_mass must be a positive mass [kg], got {hub_mass!r}")
+    M = _hub_mass(hub_mass)
     K = 2 * _pad(pad_diameter) * float(np.real(_sidewall.dynamic_stiffness(0.0, sidewall)))
     return float(np.sqrt(K / M) / (2 * np.pi))
 

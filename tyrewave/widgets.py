@@ -386,10 +386,6 @@ class TyreExplorer(Explorer):
         b, s = _coupled.at_pressure(TABLE_1, s, s.pressure)
         return b, {"sidewall": s, "m": v["m"]}
 
-    def parameter_lines(self):
-        s = self.figure_args()[1]["sidewall"]
-        return super().parameter_lines() + [f"Sidewall.{f.name} = {getattr(s, f.name)!r}" for f in fields(s)]
-
     def status_text(self, b, kwargs):
         s, m = kwargs["sidewall"], kwargs["m"]
         lo, hi = _coupled.gap_frequencies(s)
@@ -416,10 +412,6 @@ class HubExplorer(Explorer):
         s = _tyre_sidewall(v["pressure_bar"], v["aspect"])
         return TABLE_1, {"sidewall": s, "pressure_bar": v["pressure_bar"], "hub_mass": v["hub_mass"],
                          "pad_diameter": v["pad_mm"] / 1e3, "method": "roots"}
-
-    def parameter_lines(self):
-        s = self.figure_args()[1]["sidewall"]
-        return super().parameter_lines() + [f"Sidewall.{f.name} = {getattr(s, f.name)!r}" for f in fields(s)]
 
     def status_text(self, b, kwargs):
         s = kwargs["sidewall"]
