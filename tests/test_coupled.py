@@ -112,6 +112,20 @@ def test_a_fixed_belt_wave_speed_is_p2s_choice():
     assert_allclose(Ks, sw.straight_stiffness(w, S, kx=w / 100.0, bending=False)[0])
 
 
+def test_the_coupled_sidewall_without_bending_is_the_oblique_membrane_and_rod():
+    """Through coupled: with B_s -> 0 the exact strip on the belt's own k_x is the (57)/(62) form, corrected."""
+    soft = replace(S, bending_stiffness=1e-9)
+    w = W[F > 600]
+    for c_x in (60.0, 100.0):
+        exact = coupled.sidewall_stiffness(w, TABLE_1, soft, model="above", belt_wave_speed=c_x)
+        membrane = coupled.sidewall_stiffness(w, TABLE_1, soft, model="above", belt_wave_speed=c_x, bending=False)
+        assert_allclose(exact, membrane, rtol=1e-3)
+    own = coupled.sidewall_stiffness(w, TABLE_1, soft, model="above")
+    kx = coupled.wavenumbers(w, TABLE_1, soft, model="above")[:, 0].real
+    assert np.all(np.abs(kx) > 0)
+    assert_allclose(own, sw.straight_stiffness(w, soft, kx=np.abs(kx), bending=False)[0], rtol=1e-3)
+
+
 def test_gap_lower_edge_is_the_first_across_sidewall_resonance():
     lo, _ = coupled.gap_frequencies(S)
     k1 = sw.out_of_plane_wavenumbers(2 * np.pi * lo, LOSSLESS_SIDEWALL)[0].real

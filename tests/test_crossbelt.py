@@ -13,7 +13,7 @@ LOSSLESS = replace(TABLE_1, bending_loss_factor=0.0, shear_loss_factor=0.0, tens
 MODES = range(0, 7)
 
 
-@pytest.mark.parametrize("form", ["exact", "paper"])
+@pytest.mark.parametrize("form", ["eliminated", "paper"])
 @pytest.mark.parametrize("ks", [0.0, 1e5])
 def test_mode_zero_is_the_one_dimensional_belt(form, ks):
     """With a sidewall the modal foundation of m = 0 is 2 K_s / b, the one-dimensional P1 (9)."""
@@ -33,7 +33,7 @@ def test_mode_zero_foundation_has_no_cross_belt_terms():
 
 
 @pytest.mark.parametrize("m", MODES)
-@pytest.mark.parametrize("form", ["exact", "paper"])
+@pytest.mark.parametrize("form", ["eliminated", "paper"])
 def test_dispersion_residual_for_every_mode(m, form):
     k = belt.wavenumbers(OMEGA, TABLE_1, m=m, sidewall_stiffness=5e4, form=form)
     a, b, c = belt.dispersion_coefficients(OMEGA, TABLE_1, m=m, sidewall_stiffness=5e4, form=form)
@@ -185,3 +185,12 @@ def test_invalid_mode_order(bad):
 def test_mode_shape_outside_the_belt():
     with pytest.raises(ValueError, match="y must lie"):
         crossbelt.mode_shape(0.2, 2, TABLE_1)
+
+
+def test_the_old_name_exact_warns_and_means_eliminated():
+    """form="exact" was renamed: it is a one-dimensional elimination, not the exact plate strip."""
+    with pytest.warns(DeprecationWarning, match="eliminated"):
+        old = crossbelt.modal_mobility(OMEGA, TABLE_1, 2, sidewall_stiffness=5e4, form="exact")
+    assert_allclose(old, crossbelt.modal_mobility(OMEGA, TABLE_1, 2, sidewall_stiffness=5e4))
+    with pytest.raises(ValueError, match="eliminated"):
+        belt.wavenumbers(OMEGA, TABLE_1, form="plate")

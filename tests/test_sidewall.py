@@ -238,14 +238,46 @@ def test_the_input_stiffness_of_the_damped_strip_is_passive():
     assert np.all(KQ.imag >= 0) and np.all(KN.imag >= 0)
 
 
-def test_oblique_longitudinal_wave_becomes_a_mass():
-    """Above k_L the in-plane wave across the sidewall is evanescent: K_N -> -omega^2 mu_s / k_x (P2 (62))."""
+def test_oblique_evanescent_rod_is_a_stiffness_not_the_printed_mass():
+    """Above k_L the in-plane field across the sidewall is exp(-k_e y), k_e = (k_x^2 - k_L^2)^(1/2).
+
+    The blocked rod then has K_N = E t k_e coth(k_e l) and K_NT = -E t k_e / sinh(k_e l):
+    a stiffness. P2 (62) prints the mass -omega^2 mu_s / k_e (form="paper").
+    """
+    lossless = replace(S, bending_loss_factor=0.0)
     w = 2 * np.pi * 2000.0
-    kx = 3 * sw.longitudinal_wavenumber(w, S).real
-    KN, KNT = sw.longitudinal_stiffness(w, replace(S, bending_loss_factor=0.0), kx=kx)
-    ke = np.sqrt(kx**2 - sw.longitudinal_wavenumber(w, replace(S, bending_loss_factor=0.0)).real ** 2)
-    assert_allclose(KN, -w**2 * S.mass_per_area / ke, rtol=1e-6)
+    kL = sw.longitudinal_wavenumber(w, lossless).real
+    kx = 3 * kL
+    ke = np.sqrt(kx**2 - kL**2)
+    Et, l = S.modulus * S.thickness, S.length
+    KN, KNT = sw.longitudinal_stiffness(w, lossless, kx=kx)
+    assert_allclose(KN, Et * ke / np.tanh(ke * l), rtol=1e-9)
+    assert_allclose(KNT, -Et * ke / np.sinh(ke * l), rtol=1e-9)
     assert abs(KNT) < 1e-3 * abs(KN)  # the evanescent wave does not reach the hub
+    printed, _ = sw.longitudinal_stiffness(w, lossless, kx=kx, form="paper")
+    assert_allclose(printed, -w**2 * S.mass_per_area / ke, rtol=1e-6)
+    assert printed.real < 0 < KN.real
+
+
+@pytest.mark.parametrize("c_x", [40.0, 100.0, 300.0])
+def test_oblique_membrane_and_rod_are_the_exact_strip_without_bending(c_x):
+    """The pinned tensioned strip solved exactly, with B_s -> 0, is the membrane/rod form of (57)-(58) at any k_x.
+
+    c_x = 40 m/s puts k_x above the tension wave's k_t (both fields evanescent), 100 m/s
+    between k_t and k_L, 300 m/s below both. The paper's i omega^2 mu / k' misses by far.
+    """
+    soft = replace(S, bending_stiffness=1e-9)
+    w = 2 * np.pi * np.geomspace(500.0, 3000.0, 9)
+    kx = w / c_x
+    membrane = sw.straight_stiffness(w, soft, kx=kx, bending=False)
+    strip = sw.straight_stiffness(w, soft, kx=kx, bending=True)
+    for exact, approx in zip(strip, membrane):
+        assert_allclose(exact, approx, rtol=1e-3)
+    printed = sw.straight_stiffness(w, soft, kx=kx, bending=False, form="paper")
+    assert np.max(np.abs(printed[0] / membrane[0] - 1)) > 0.3
+    # at k_x = 0 the printed and consistent forms are the same expression
+    assert_allclose(sw.straight_stiffness(w, soft, bending=False, form="paper")[0],
+                    sw.straight_stiffness(w, soft, bending=False)[0], rtol=1e-12)
 
 
 def test_straight_stiffness_combines_the_two_paths():

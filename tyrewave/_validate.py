@@ -1,6 +1,7 @@
 """Input checks shared by the physics modules: clear ValueErrors, never NaNs."""
 
 import numbers
+import warnings
 
 import numpy as np
 
@@ -52,3 +53,24 @@ def position(x):
     if np.any(~np.isfinite(xx)):
         raise ValueError("x must be finite distances along the belt [m]; got NaN or inf")
     return xx
+
+
+#: The belt's dispersion forms: the foundation carried through the elimination of the rotation, or P1's.
+BELT_FORMS = ("eliminated", "paper")
+
+
+def belt_form(form):
+    """The belt's dispersion form, ``"eliminated"`` or ``"paper"``; ``"exact"``, its old name, warns.
+
+    ``"exact"`` named the one-dimensional elimination of P1 (3)-(7) with the foundation
+    of (9); for a cross-belt mode m > 0 that is not the exact plate, so it was renamed
+    (tyrewave 0.2; the old name goes in the release after).
+    """
+    if form == "exact":
+        warnings.warn('form="exact" is now form="eliminated" (the one-dimensional elimination of the rotation, '
+                      'not the exact plate); "exact" will be removed in the next release',
+                      DeprecationWarning, stacklevel=3)
+        return "eliminated"
+    if form not in BELT_FORMS:
+        raise ValueError(f"form must be one of {BELT_FORMS}, got {form!r}")
+    return form

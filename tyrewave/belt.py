@@ -96,7 +96,7 @@ def characteristic_wavenumbers(omega, belt):
     return CharacteristicWavenumbers(k_t, k_b, k_s, k_c)
 
 
-def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
+def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
     """Coefficients of the dispersion relation ``a k^4 + b k^2 + c = 0``.
 
     Parameters
@@ -114,10 +114,14 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="e
         (``4 K_s / b`` on a mode m > 0).
     y_rotary_inertia : bool, optional
         Keep the term of P1 (39) that the paper drops (see :mod:`tyrewave.crossbelt`).
-    form : {"exact", "paper"}
-        ``"exact"``: the relation that follows from P1 (3)-(7) with the
-        foundation of (9). ``"paper"``: P1 (17) with its constant term's sign
-        corrected, the foundation only in the constant term, as in P1 (10).
+    form : {"eliminated", "paper"}
+        ``"eliminated"``: the relation that follows from P1 (3)-(7) with the
+        foundation of (9), the bending rotation eliminated (for a cross-belt
+        mode m > 0 the mode's foundation K_m carried through the same
+        one-dimensional elimination: not the exact plate). ``"paper"``: P1 (17)
+        with its constant term's sign corrected, the foundation only in the
+        constant term, as in P1 (10) and (44). ``"exact"``, the old name of
+        ``"eliminated"``, still works with a DeprecationWarning.
 
     Returns
     -------
@@ -141,8 +145,7 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="e
     ``K / S`` and ``-K omega^2 rho I / (B S)`` terms. Both are derived in
     :mod:`tyrewave.derivations` and listed in the book's errata.
     """
-    if form not in ("exact", "paper"):
-        raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
+    form = _validate.belt_form(form)
     w = _validate.frequency(omega)
     K, _ = _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia)
     B, s, N = _moduli(belt)
@@ -152,7 +155,7 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="e
     ks2 = w**2 * mu * s
     kb4 = w**2 * mu / B
     a = np.broadcast_to(1.0 + phi + 0j, np.broadcast(w, K).shape)
-    if form == "exact":
+    if form == "eliminated":
         b = chi - (1.0 + phi) * kc2 - ks2 + K * s
         c = -(kb4 - ks2 * kc2) + (K / B) * (1.0 - w**2 * rhoI * s)
     else:
@@ -173,7 +176,7 @@ def _quadratic_roots(a, b, c):
     return np.where(swap, r2, r1), np.where(swap, r1, r2)
 
 
-def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
+def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
     """Root 1 and root 2 of the belt's dispersion relation, P1 (17).
 
     Parameters
@@ -188,7 +191,7 @@ def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact", y_rot
     sidewall_stiffness : array_like, optional
         K_s, dynamic stiffness per length of ONE sidewall [N/m^2], a scalar or
         an array broadcastable with ``omega``.
-    form : {"exact", "paper"}
+    form : {"eliminated", "paper"}
         See :func:`dispersion_coefficients`.
     y_rotary_inertia : bool, optional
         See :mod:`tyrewave.crossbelt`.
@@ -305,7 +308,7 @@ def rotation_ratio(omega, belt, k):
     return -1j * k / (1.0 + s * (B * k**2 - w**2 * belt.rotary_inertia))
 
 
-def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
+def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
     """The two waves a line force per width at x = 0 radiates into x > 0, P1 (23)-(34).
 
     Parameters
@@ -335,7 +338,7 @@ def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact", 
     return k, V
 
 
-def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
+def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
     """Velocity at x per line force per width at x = 0, P1 (34).
 
     Parameters
@@ -387,7 +390,7 @@ def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="exac
     return Y
 
 
-def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
+def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
     """Input mobility per width of a line force on the belt, P1 (34) at x = 0.
 
     Parameters

@@ -652,6 +652,10 @@ CLAIMS = CLAIMS + (
         lambda: float(np.real(_sidewall.longitudinal_stiffness(_hz(2000.0), SIDEWALL_TABLE_1, kx=_hz(2000.0) / 100.0)[0])
                       / (-_hz(2000.0) ** 2 * SIDEWALL_TABLE_1.mass_per_area / (_hz(2000.0) / 100.0))),
         "Re K_N / (-omega^2 mu_s / k_x) at 2 kHz, belt wave 100 m/s",
+        "The evanescent in-plane field across the sidewall is a stiffness, E_s t_s k_e coth(k_e l_s), not a mass: "
+        "its edge force is E_s t_s dw/dy. P2's (62) keeps the normal-incidence i omega^2 mu_s / k' for the oblique "
+        "wave, which turns it into a mass (errata, P2-eq57-oblique). Hence the negative ratio; its size is "
+        "k_e^2 / k_L^2 = c_L^2 / c_x^2 - 1 times coth(k_e l_s) k_e / k_x.",
     ),
     Claim(
         "P2-3-input-pressure-independent", "sidewall_dynamic", "P2 section 3, Figure 7",
@@ -721,6 +725,13 @@ def _belt_wave_transfer_share():
     in_phase = _sidewall.straight_stiffness(w, SIDEWALL_TABLE_1, kx=0.0)[1]
     return _geomean(travelling / in_phase)
 
+
+_ABSORBER_NOTE = (
+    "With the sidewall's oblique waves taken consistently (errata, P2-eq57-oblique) the model's a_3 / a_2 has no "
+    "dip between 400 Hz and 1 kHz: under the belt's wave the evanescent in-plane field stiffens the belt edge. "
+    "With P2's printed (62), where that field is a mass, the same model has a dip in the band, a resonance of "
+    "that mass on the sidewall's stiffness: the absorber P2 describes comes from the printed form."
+)
 
 _STIFF_SIDEWALL_NOTE = (
     "The model's sidewall is stiffer than P2's: K_s(0) = 4.1e6 N/m^2 per sidewall at 2 bar, of which the "
@@ -912,18 +923,16 @@ CLAIMS = CLAIMS + (
         1.0, "-", "greater", 0.0,
         lambda: _high_frequency_transmission(3.0) / _high_frequency_transmission(0.0),
         "geometric mean of |a_3 / a_2| over 400 Hz - 1 kHz at 3 bar over that at 0 bar (exact integral solution)",
-        "The two are equal to 0.2 %: the faster, longer waves at 3 bar lose less per metre through bending but the "
-        "preset's loss factor 0.15 on the tension, which pressure raises, takes it back. With a lossless tension "
-        "3 bar transmits 3.0 times as much over the band, and with the preset 1.5 times as much over 1-3 kHz. "
-        "The fast roots method gives 1.13.",
     ),
     Claim(
         "P2-5-absorber-dip", "tyre_test", "P2 section 5.2, Figure 23",
-        "The dips noted around 500 and 700 Hz correspond to sidewall resonances acting as a vibration absorber: near 700 Hz.",
-        700.0, "Hz", "about", ABOUT,
-        lambda: _attenuation_dips()[0],
-        "the lowest local minimum of |a_3 / a_2| over 400 Hz - 1 kHz, 2 bar, exact integral solution",
-        "",
+        "The dips noted around 500 and 700 Hz correspond to sidewall resonances acting as a vibration absorber: "
+        "a dip near 700 Hz.",
+        1.0, "-", "at_least", 0.0,
+        lambda: float(sum(abs(f / 700.0 - 1) <= ABOUT for f in _attenuation_dips())),
+        "number of local minima of |a_3 / a_2| within 20 % of 700 Hz (the 'about' tolerance), 2 bar, exact "
+        "integral solution",
+        _ABSORBER_NOTE,
     ),
     Claim(
         "P2-5-absorber-two-dips", "tyre_test", "P2 section 5.2, Figure 23",
@@ -931,9 +940,7 @@ CLAIMS = CLAIMS + (
         2.0, "-", "at_least", 0.0,
         lambda: float(len(_attenuation_dips())),
         "number of local minima of |a_3 / a_2| over 400 Hz - 1 kHz, 2 bar",
-        "The model has one dip in the band, at 662 Hz, where the sidewall's stiffness under the belt's wave has a "
-        "resonance (its |K_s| peaks at 643 Hz): the absorber P2 describes. It has no second one near 500 Hz; "
-        "P2's lossless tension-limit sidewall has sharper and more resonances than the damped one with bending.",
+        _ABSORBER_NOTE,
     ),
     Claim(
         "P2-5-cavity-220", "tyre_test", "P2 section 5.2, Figure 24",

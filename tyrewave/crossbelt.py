@@ -22,9 +22,11 @@ sidewalls' modal stiffness ``2 K_s / b`` for m = 0 and ``4 K_s / b`` for m > 0
 its dispersion relation is P1 (44) and its response to a line force is P1 (34)
 with its own roots (P1 section 4: "the substitution of the mode m axial
 wavenumber"). P1 (44) adds K_m to the constant term only; the package's
-default ``form="exact"`` carries it through the elimination of the rotation
+default ``form="eliminated"`` carries it through the elimination of the rotation
 as for the sidewall of P1 (9) (see :func:`tyrewave.belt.dispersion_coefficients`),
 so that m = 0 is exactly the one-dimensional belt; ``form="paper"`` is (44).
+Either is a one-dimensional reduction of the plate strip, not its exact
+solution (the old name ``form="exact"`` warns and means ``"eliminated"``).
 
 The final term of mu' in P1 (39), ``-rho I_y k_sy^2``, is dropped by the paper
 ("its inclusion gives a negative total inertia at some frequencies");
@@ -140,7 +142,7 @@ def modal_force(m):
     return 1.0 if m == 0 else (2.0 if m % 2 == 0 else 0.0)
 
 
-def cut_on_frequencies(belt, m, *, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False, f_max=2.0e4):
+def cut_on_frequencies(belt, m, *, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False, f_max=2.0e4):
     """Frequencies [Hz] where a lossless root of mode m passes through k = 0, ascending.
 
     Found from the dispersion relation itself: the frequencies at which its
@@ -215,7 +217,7 @@ def cut_on_frequency_formula(belt, m):
     return float(np.sqrt(w2) / (2 * np.pi))
 
 
-def modal_mobility(omega, belt, m, x=0.0, *, sidewall_stiffness=0.0, form="exact", y_rotary_inertia=False):
+def modal_mobility(omega, belt, m, x=0.0, *, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
     """Modal mobility per width of mode m for a point force on the midline, P1 (47)-(49).
 
     Returns
@@ -233,7 +235,7 @@ def modal_mobility(omega, belt, m, x=0.0, *, sidewall_stiffness=0.0, form="exact
     return modal_force(m) * Y
 
 
-def point_mobility_terms(omega, belt, m_max, x=0.0, *, sidewall_stiffness=0.0, form="exact"):
+def point_mobility_terms(omega, belt, m_max, x=0.0, *, sidewall_stiffness=0.0, form="eliminated"):
     """The terms of the point mobility at (x, 0) of a point force at (0, 0), m = 0, 2, ..., m_max.
 
     Returns
@@ -249,7 +251,7 @@ def point_mobility_terms(omega, belt, m_max, x=0.0, *, sidewall_stiffness=0.0, f
     ])
 
 
-def point_mobility(omega, belt, x=0.0, *, m_max=40, sidewall_stiffness=0.0, form="exact", tail=True):
+def point_mobility(omega, belt, x=0.0, *, m_max=40, sidewall_stiffness=0.0, form="eliminated", tail=True):
     """Mobility of the belt to a point force on its midline, the sum over modes, P1 section 4.
 
     Parameters

@@ -165,7 +165,20 @@ ERRATA = (
         "The evanescent in-plane wave is that of the longitudinal wavenumber k_L (P2 (59) with k = k_L), and "
         "(62)'s omega_2 is omega^2. (62) and (63) are (57) and (58) with k' = -i k_e; the package evaluates "
         "(34)-(35) with the normal wavenumbers of (59) throughout.",
-        "tests/test_sidewall.py::test_oblique_longitudinal_wave_becomes_a_mass",
+        "tests/test_sidewall.py::test_oblique_evanescent_rod_is_a_stiffness_not_the_printed_mass",
+    ),
+    Erratum(
+        "P2-eq57-oblique", "P2 section 3, eqs. (57)-(58) with (59)-(63)",
+        r"K = \frac{i\omega^2\mu_s}{k'}\,\frac{1 + \alpha}{1 - \alpha}, \quad K_T = -\frac{i\omega^2\mu_s}{k'}\,\frac{2\alpha^{1/2}}{1 - \alpha}, \quad k' = (k^2 - k_x^2)^{1/2}",
+        r"K = iTk'\,\frac{1 + \alpha}{1 - \alpha}, \quad K_T = -iTk'\,\frac{2\alpha^{1/2}}{1 - \alpha}, \quad T = \frac{\omega^2\mu_s}{k^2} = N_y \text{ or } E_st_s, \quad \alpha = e^{-2ik'l_s}",
+        "A membrane of tension N_y (or the rod E_s t_s) carrying the belt's wave exp(-i k_x x - i k' y) obeys "
+        "N_y (k'^2 + k_x^2) = mu_s omega^2, and its edge force is N_y dw/dy: the line stiffness is i N_y k' "
+        "(1 + alpha)/(1 - alpha). The printed i omega^2 mu_s / k' = i N_y k_t^2 / k' equals it only at k_x = 0 "
+        "(normal incidence, where (57) is right). Where the field across the sidewall is evanescent (k_x > k, "
+        "k' = -i k_e) the printed form is a mass, -omega^2 mu_s / k_e ((62)'s 'mass loading'), where the field "
+        "gives a stiffness T k_e coth(k_e l_s). The pinned tensioned strip solved exactly, with B_s -> 0, "
+        "gives the consistent form at every k_x. The printed form stays as form='paper'.",
+        "tests/test_sidewall.py::test_oblique_membrane_and_rod_are_the_exact_strip_without_bending",
     ),
     Erratum(
         "P2-eq55-half", "P2 section 3.2, eq. (55)",

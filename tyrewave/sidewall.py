@@ -261,16 +261,31 @@ def _normal_wavenumber(k, kx):
     return outgoing_root(np.sqrt(np.asarray(k, dtype=complex) ** 2 - kx**2))
 
 
-def _line_stiffness(omega, mu, k, length):
-    """Input and transfer stiffness of a strip of length l, fixed at the far end, for one wave type.
+def _line_stiffness(omega, mu, k, kx, length, *, form="exact"):
+    """Input and transfer stiffness of a strip of length l, fixed at the far end, for one wave type [N/m^2].
 
-    ``K = i omega^2 mu / k (1 + alpha) / (1 - alpha)`` and
-    ``K_T = -i omega^2 mu / k 2 alpha^(1/2) / (1 - alpha)`` with ``alpha = exp(-2 i k l)``,
-    P2 (36) and (54) as stiffnesses (i omega times the impedances); k may be complex.
+    The wave of free wavenumber k (``omega^2 mu / k^2`` is its stiffness T: N_y for the
+    membrane, E_s t_s for the rod), driven along the belt with the trace wavenumber k_x,
+    crosses the strip as ``exp(-i k_x x - i k' y)`` with ``k' = (k^2 - k_x^2)^(1/2)`` (P2 (59)).
+    The force at the edge is T dw/dy, so (time convention ``exp(+i omega t)``)::
+
+        K = i T k' (1 + alpha) / (1 - alpha),   K_T = -i T k' 2 alpha^(1/2) / (1 - alpha),
+
+    ``alpha = exp(-2 i k' l)``; statically ``T / l``. ``form="paper"`` is P2 (57)-(58),
+    (62)-(63) as printed, ``i omega^2 mu / k'`` in place of ``i T k'``: the two agree only at
+    ``k_x = 0``; with an evanescent field (k_x > k, ``k' = -i k_e``) the printed form is a
+    mass, ``-omega^2 mu / k_e``, where the field's edge force is a stiffness ``T k_e``
+    (see the errata). At ``k_x = 0`` both are P2 (36) and (54) as stiffnesses.
     """
-    a = np.exp(-2j * k * length)
-    Z = 1j * omega**2 * mu / k
-    return Z * (1 + a) / (1 - a), -Z * 2 * np.exp(-1j * k * length) / (1 - a)
+    kn = _normal_wavenumber(k, kx)
+    a = np.exp(-2j * kn * length)
+    if form == "exact":
+        Z = 1j * omega**2 * mu / k**2 * kn
+    elif form == "paper":
+        Z = 1j * omega**2 * mu / kn
+    else:
+        raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
+    return Z * (1 + a) / (1 - a), -Z * 2 * np.exp(-1j * kn * length) / (1 - a)
 
 
 def longitudinal_wavenumber(omega, sidewall):
@@ -282,17 +297,20 @@ def longitudinal_wavenumber(omega, sidewall):
     return outgoing_root(w * np.sqrt(sidewall.density / E))
 
 
-def longitudinal_stiffness(omega, sidewall, *, theta=None, kx=0.0):
-    """In-plane input and transfer stiffness K_N, K_NT of the straightened sidewall, P2 (36) [N/m^2].
+def longitudinal_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact"):
+    """In-plane input and transfer stiffness K_N, K_NT of the straightened sidewall, P2 (36), (61)-(63) [N/m^2].
 
     The rod of length l_s and thickness t_s fixed at the hub; ``kx`` is the belt
     wavenumber along the tyre (P2 (59)-(62)): above k_L the in-plane wave across
-    the sidewall is evanescent. The loss factor of the moduli is the sidewall's
-    bending loss factor (one rubber-cord material).
+    the sidewall is evanescent, ``k'_L = -i k_e``, and its edge force is the
+    stiffness ``E_s t_s k_e`` (coth-like), not the mass of the printed (62)
+    (``form="paper"``, see :func:`_line_stiffness`). The in-plane field is taken as
+    one scalar wave of speed ``(E_s / rho_s)^(1/2)``, as in P2. The loss factor of the
+    moduli is the sidewall's bending loss factor (one rubber-cord material).
     """
     w = _validate.frequency(omega, allow_zero=False)
-    k = _normal_wavenumber(longitudinal_wavenumber(w, sidewall), kx)
-    return _line_stiffness(w, sidewall.mass_per_area, k, sidewall.length)
+    return _line_stiffness(w, sidewall.mass_per_area, longitudinal_wavenumber(w, sidewall), kx, sidewall.length,
+                           form=form)
 
 
 def out_of_plane_wavenumbers(omega, sidewall, *, theta=None):
@@ -453,12 +471,13 @@ def regime_frequency(sidewall, *, theta=None):
     return sidewall_tension(t, sidewall) / np.sqrt(sidewall.bending_stiffness * sidewall.mass_per_area) / (2 * np.pi)
 
 
-def transfer_contributions(omega, sidewall, *, theta=None, kx=0.0):
+def transfer_contributions(omega, sidewall, *, theta=None, kx=0.0, form="exact"):
     """The two terms of the transfer stiffness (58) [N/m^2]: tension ``-K_QT sin^2`` and longitudinal ``-K_NT cos^2``.
 
     The out-of-plane part in the tension limit (54), as in P2 (57)-(58) and
     Figure 12; each is the force the path delivers to the hub per unit belt
     displacement (statically ``N_y / l_s sin^2`` and ``E_s t_s / l_s cos^2``).
+    ``kx`` and ``form`` as for :func:`straight_stiffness` (the oblique waves of (59)-(63)).
 
     Returns
     -------
@@ -466,18 +485,18 @@ def transfer_contributions(omega, sidewall, *, theta=None, kx=0.0):
     """
     w = _validate.frequency(omega, allow_zero=False)
     t = _theta0(sidewall, theta)
-    _, KQT = _tension_strip(w, sidewall, t, kx)
-    _, KNT = longitudinal_stiffness(w, sidewall, kx=kx)
+    _, KQT = _tension_strip(w, sidewall, t, kx, form)
+    _, KNT = longitudinal_stiffness(w, sidewall, kx=kx, form=form)
     return -KQT * np.sin(t) ** 2, -KNT * np.cos(t) ** 2
 
 
-def _tension_strip(w, sidewall, t, kx):
+def _tension_strip(w, sidewall, t, kx, form="exact"):
     """K_Q, K_QT of the strip across the sidewall in the tension limit (54), with the oblique k' of (60)."""
     from .conventions import outgoing_root
 
     N = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
-    kt = _normal_wavenumber(outgoing_root(w * np.sqrt(sidewall.mass_per_area / N)), kx)
-    return _line_stiffness(w, sidewall.mass_per_area, kt, sidewall.length)
+    kt = outgoing_root(w * np.sqrt(sidewall.mass_per_area / N))
+    return _line_stiffness(w, sidewall.mass_per_area, kt, kx, sidewall.length, form=form)
 
 
 def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", bending=True):
@@ -486,7 +505,8 @@ def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", ben
     ``F / w = K_Q sin^2 theta_0 + K_N cos^2 theta_0`` and
     ``F_T / w = -(K_QT sin^2 theta_0 + K_NT cos^2 theta_0)``. With ``bending=False``
     the out-of-plane part is the tension limit (54), which makes these (57)-(58)
-    and, with ``kx`` above k_L, (62).
+    and, with ``kx`` above k_L, (62)-(63) (corrected: the evanescent rod is a
+    stiffness ``E_s t_s k_e``, not the printed mass; see :func:`_line_stiffness`).
 
     Both paths are the same straight strip, inclined at theta_0 at the belt and
     at the hub alike, so a radial belt displacement reaches the hub through
@@ -508,7 +528,11 @@ def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", ben
         broadcastable with omega: 0 under a pad (the belt moves in phase), a
         belt wave's wavenumber elsewhere (P2 (59)-(62)).
     form : {"exact", "paper"}
-        Of the out-of-plane part, see :func:`out_of_plane_stiffness`.
+        ``"exact"``: the oblique membrane and rod waves with their edge force
+        ``i T k'`` (:func:`_line_stiffness`), the pinned strip solved exactly.
+        ``"paper"``: as printed: ``i omega^2 mu / k'`` for the oblique waves ((57),
+        (62)) and (50), (53) for the strip (see :func:`out_of_plane_stiffness`).
+        The two agree at ``kx = 0`` except for the strip's (50).
     bending : bool
         Keep the strip's bending (False: the tension limit (54) of (57)-(58)).
 
@@ -522,10 +546,10 @@ def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", ben
     """
     w = _validate.frequency(omega, allow_zero=False)
     t = _theta0(sidewall, theta)
-    KN, KNT = longitudinal_stiffness(w, sidewall, kx=kx)  # P2 (36)
+    KN, KNT = longitudinal_stiffness(w, sidewall, kx=kx, form=form)  # P2 (36), (61)
     if bending:
         KQ, KQT = out_of_plane_stiffness(w, sidewall, theta=t, kx=kx, form=form)
     else:
-        KQ, KQT = _tension_strip(w, sidewall, t, kx)
+        KQ, KQT = _tension_strip(w, sidewall, t, kx, form)  # P2 (54), (60)
     s2, c2 = np.sin(t) ** 2, np.cos(t) ** 2
     return KQ * s2 + KN * c2, -(KQT * s2 + KNT * c2)
