@@ -201,6 +201,17 @@ def test_asymptotes_hold_at_the_ends_of_the_paper_belt():
     assert_allclose(belt.input_mobility(hi, TABLE_1), belt.shear_mobility(hi, TABLE_1), rtol=0.1)
 
 
+def test_high_frequency_limit_of_equation_34_carries_the_tension():
+    """k_1^2 -> omega^2 mu / (S + N), k_2^2 -> k_c^2: (34) -> 1 / (2 sqrt((S + N) mu)), not (37) unless N = 0."""
+    b = TABLE_1.lossless()
+    w = 2 * np.pi * 1e7
+    limit = 1 / (2 * np.sqrt((b.shear_stiffness + b.tension) * b.mass_per_area))
+    assert_allclose(belt.input_mobility(w, b), limit, rtol=1e-6)
+    # (37) is 8.6 % above it with Table 1's tension: sqrt(S / (S + N)) = 0.914
+    assert_allclose(limit / belt.shear_mobility(w, b).real, np.sqrt(3.0e5 / (3.0e5 + 5.9e4)), rtol=1e-12)
+    assert_allclose(belt.input_mobility(w, replace(b, tension=0.0)), belt.shear_mobility(w, b), rtol=1e-6)
+
+
 def test_input_mobility_is_passive():
     for ks in (0.0, 3e4, 1e6):
         assert np.all(belt.input_mobility(OMEGA, TABLE_1, sidewall_stiffness=ks).real >= 0)

@@ -59,3 +59,12 @@ def test_markdown_table_has_a_row_per_claim_and_a_note_per_explanation():
     lines = claims.markdown_table(verdicts).splitlines()
     assert sum(line.startswith("| P1") for line in lines) == len(verdicts)
     assert sum(line[:1].isdigit() for line in lines) == sum(bool(v.claim.note) for v in verdicts)
+
+
+def test_regime_edges_are_values_not_bounds():
+    """'Tension dominates below 100 Hz' places the crossover at about 100 Hz; as a bound it would check nothing."""
+    edges = ("P1-2.3-tension-dominates-200", "P1-2.3-shear-above-4000", "P1-3-tension-below-100",
+             "P1-3-shear-above-2000", "P1-6-tension-below-100", "P1-6-shear-above-2000")
+    by_id = {c.id: c for c in claims.CLAIMS}
+    for i in edges:
+        assert (by_id[i].kind, by_id[i].tolerance) == ("about", claims.ABOUT), i

@@ -28,17 +28,45 @@ def test_bending_phase_speed_is_sqrt_omega_times_fourth_root():
     assert not np.allclose(c, printed, rtol=0.1)
 
 
-def test_shear_angle_follows_equation_24_not_30():
-    """alpha/beta = (B/S)(k^2 - k_c^2) for each wave: P1 (24), (25); (30) drops k_c^2."""
-    b = replace(TABLE_1, bending_loss_factor=0.0, shear_loss_factor=0.0, tension_loss_factor=0.0)
-    w = 2 * np.pi * 3000.0
-    k = belt.wavenumbers(w, b)
-    beta_over_w = belt.rotation_ratio(w, b, k)
-    alpha_over_w = -1j * k - beta_over_w  # P1 (5)
-    kc2 = w**2 * b.rotary_inertia / b.bending_stiffness
-    ratio = alpha_over_w / beta_over_w
-    assert_allclose(ratio, b.bending_stiffness / b.shear_stiffness * (k**2 - kc2), rtol=1e-10)
-    assert not np.allclose(ratio, b.bending_stiffness / b.shear_stiffness * k**2, rtol=1e-3)
+def test_equation_30_holds_at_the_origin_as_printed():
+    """P1 (30) is (24) summed over the waves at x = 0, where the k_c^2 term vanishes because sum beta_p = 0 (28).
+
+    Each wave obeys (24), S alpha_p = B (k_p^2 - k_c^2) beta_p, i.e. (25); at x = 0 the sum of the
+    k_c^2 terms is k_c^2 sum_p beta_p = k_c^2 beta_x(0) = 0, so alpha_x(0) = (B/S) sum_p k_p^2 beta_p,
+    as printed, and equals (29).
+    """
+    b = TABLE_1.lossless()
+    B, S, N = b.bending_stiffness, b.shear_stiffness, b.tension
+    w = 2 * np.pi * np.array([100.0, 1000.0, 3000.0])  # tension regime, bending-shear, above the rotational cut-on
+    k, V = belt.line_force_waves(w, b)  # velocity of each wave at x = 0 per unit line force per width
+    W = V / (1j * w[:, None])
+    beta = belt.rotation_ratio(w[:, None], b, k) * W
+    alpha = -1j * k * W - beta  # P1 (5)
+    kc2 = (w**2 * b.rotary_inertia / B)[:, None]
+    assert_allclose(S * alpha, B * (k**2 - kc2) * beta, rtol=1e-10)  # (24), (25), wave by wave
+    assert_allclose(beta.sum(axis=-1), 0.0, atol=1e-12 * np.abs(beta).max())  # (28)
+    alpha_0 = alpha.sum(axis=-1)
+    assert_allclose(alpha_0, B / S * (k**2 * beta).sum(axis=-1), rtol=1e-10)  # (30) as printed
+    assert_allclose(alpha_0, -1 / (2 * (S + N)), rtol=1e-10)  # (29)
+    # not because the k_c^2 term is small: wave by wave it is a sizeable part of alpha_0 above 1 kHz
+    assert np.all(np.abs(B / S * kc2[1:, 0] * beta[1:, 0]) > 0.05 * np.abs(alpha_0[1:]))
+
+
+def test_the_papers_regime_boundaries_are_inconsistent():
+    """P1 2.3 (200 Hz, 4 kHz) against 3 and 6 (100 Hz, 2 kHz): not both within 'about' of the model's crossovers."""
+    from tyrewave.claims import ABOUT
+
+    f = belt.crossover_frequencies(TABLE_1)
+    model = np.array([f["tension-bending"], f["bending-shear"]])
+    assert_allclose(model, np.array([TABLE_1.tension, TABLE_1.shear_stiffness])
+                    / (2 * np.pi * np.sqrt(TABLE_1.mass_per_area * TABLE_1.bending_stiffness)))
+    printed = {"2.3": np.array([200.0, 4000.0]), "3": np.array([100.0, 2000.0]), "6": np.array([100.0, 2000.0])}
+    off = {where: np.abs(model / p - 1) > ABOUT for where, p in printed.items()}
+    assert any(o.any() for o in off.values())  # the model disagrees with at least one printed set
+    # and the printed sets disagree with each other beyond the tolerance, whatever the model
+    assert np.all(np.abs(printed["2.3"] / printed["3"] - 1) > ABOUT)
+    # each printed set misses the model at one end at least
+    assert all(o.any() for o in off.values())
 
 
 def test_tension_from_pressure():

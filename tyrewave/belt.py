@@ -366,8 +366,10 @@ def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="exac
 
     Notes
     -----
-    P1 (34) as printed, re-derived from (23)-(33) in the book; P1 (30) drops
-    the ``- k_c^2`` that (24) gives, which (31)-(34) then restore.
+    P1 (34) as printed, re-derived from (23)-(33) in the book. Each wave obeys
+    (24)-(25), ``S alpha_p = B (k_p^2 - k_c^2) beta_p``; P1 (30) is their sum
+    at x = 0, where ``sum_p beta_p = 0`` by (28), so its missing ``k_c^2``
+    term is zero there and (30) is right as printed.
     """
     w = _validate.frequency(omega)
     xx = np.abs(_validate.position(x))

@@ -26,8 +26,15 @@ phase"), transducers 0.3 and 0.45 m from the pad, 40 averages, a noise floor of
 
 A statement about a frequency band is evaluated at the band's geometric
 centre, or, where the curve has resonances in the band (the sidewall above its
-ring frequency), on its geometric mean over the band. Inequalities ("dominates
-below 100 Hz") are checked as inequalities.
+ring frequency), on its geometric mean over the band; an open band ends at the
+spectra's 10 Hz or 10 kHz.
+
+A regime's edge ("tension waves dominate below 100 Hz") says where the regime
+ends: it is a value, set beside the model's crossover with the ``ABOUT``
+tolerance, not a bound that any crossover above 100 Hz would meet. A range
+given for several values ("the cut-ons of m = 2, 4, 6 lie between 300 Hz and
+1.6 kHz") is read as its ends. Only what the wording makes one-sided ("less
+than half", "slower", "much less", "higher") is checked as an inequality.
 """
 
 from dataclasses import dataclass, replace
@@ -35,6 +42,7 @@ from functools import lru_cache
 from typing import Callable
 
 import numpy as np
+from scipy.optimize import brentq, minimize_scalar
 
 from . import belt as _belt
 from . import coupled as _coupled
@@ -76,6 +84,31 @@ def _log_slope(f, belt, root=0):
 
 def _phase_deg(f, belt=TABLE_1):
     return float(np.degrees(np.angle(_belt.input_mobility(_hz(f), belt))))
+
+
+def _regime_centre(regime, belt=TABLE_1):
+    """Geometric centre [Hz] of one of the model's regime bands of the belt (P1 sections 2-3).
+
+    "tension": 10 Hz to the tension-bending crossover; "bending": between the two
+    crossovers; "shear": the bending-shear crossover to 10 kHz.
+    """
+    f = _belt.crossover_frequencies(belt)
+    bands = {"tension": (10.0, f["tension-bending"]), "bending": (f["tension-bending"], f["bending-shear"]),
+             "shear": (f["bending-shear"], 1.0e4)}
+    return _centre(*bands[regime])
+
+
+def _asymptote_ratio(asymptote, regime, belt=TABLE_1):
+    """|asymptote / Y_input| of P1 (35), (36) or (37) against (34), at the centre of its regime band."""
+    w = _hz(_regime_centre(regime, belt))
+    return float(abs(asymptote(w, belt) / _belt.input_mobility(w, belt)))
+
+
+def _asymptote_crossing(low, high, belt=TABLE_1):
+    """Frequency [Hz] where the moduli of two of P1's mobility asymptotes (35)-(37) are equal (lossless belt)."""
+    b = belt.lossless()
+    gap = lambda f: float(np.log(abs(low(_hz(f), b) / high(_hz(f), b))))
+    return brentq(gap, 1.0, 1.0e5, xtol=1e-9, rtol=1e-12)
 
 
 def _max_travelling_speed(belt=TABLE_1):
@@ -221,13 +254,24 @@ CLAIMS = (
         "omega / Re k1 at 894 Hz",
     ),
     Claim(
+        "P1-2.3-shear-above-4000", "dispersion", "P1 section 2.3, Figure 6",
+        "Between 200 Hz and 4 kHz the bending wave dominates; above 4 kHz the shear and rotation waves dominate.",
+        4000.0, "Hz", "about", ABOUT,
+        lambda: _belt.crossover_frequencies(TABLE_1)["bending-shear"],
+        "bending-shear crossover k_b = k_s: omega = S / sqrt(mu B), the edge of the shear regime",
+        "The crossover is at 1.15 kHz, as section 2.2 says (between 1 and 1.5 kHz); 4 kHz, a factor 3.5 above it, "
+        "is where root 1's phase speed (Figure 6) has come within 5 % of its high-frequency limit "
+        "sqrt((S + N) / mu) = 150 m/s. Sections 3 and 6 say 2 kHz (see the errata, "
+        "P1-regime-boundaries-inconsistent).",
+    ),
+    Claim(
         "P1-2.3-phase-speed-shear", "dispersion", "P1 section 2.3, Figure 6",
         "Above 4 kHz the shear wave (root 1) travels at approximately 200 m/s.",
         200.0, "m/s", "about", ABOUT,
         lambda: float(_belt.phase_speed(_hz(_centre(4000, 10000)), TABLE_1)[0]),
         "omega / Re k1 at 6.3 kHz",
-        "Root 1 tends to the shear speed sqrt(S/mu) = 137 m/s; 200 m/s is nearer the mean of "
-        "the shear and rotational speeds.",
+        "Root 1 tends to sqrt((S + N) / mu) = 150 m/s (the shear speed sqrt(S / mu) = 137 m/s of the "
+        "untensioned belt, raised by the tension); 200 m/s is nearer the mean of the shear and rotational speeds.",
     ),
     Claim(
         "P1-2.3-phase-speed-rotational", "dispersion", "P1 section 2.3, Figure 6",
@@ -282,6 +326,50 @@ CLAIMS = (
         "arg Y_input at 4.5 kHz",
     ),
     Claim(
+        "P1-3-tension-below-100", "mobility", "P1 section 3, Figure 8, eqs. (35)-(36)",
+        "The mobility is that of an infinite beam in tension (35) below 100 Hz, of a beam in bending (36) above.",
+        100.0, "Hz", "about", ABOUT,
+        lambda: _asymptote_crossing(_belt.string_mobility, _belt.bending_mobility),
+        "where |(35)| = |(36)|, lossless belt: omega = N / (2 sqrt(mu B)), half the tension-bending crossover",
+    ),
+    Claim(
+        "P1-3-shear-above-2000", "mobility", "P1 section 3, Figure 8, eqs. (36)-(37)",
+        "The mobility is that of a beam in bending (36) below 2000 Hz, of an infinite belt in shear (37) above.",
+        2000.0, "Hz", "about", ABOUT,
+        lambda: _asymptote_crossing(_belt.bending_mobility, _belt.shear_mobility),
+        "where |(36)| = |(37)|, lossless belt: omega = S / (2 sqrt(mu B)), half the bending-shear crossover",
+        "The bending and shear asymptotes cross at 577 Hz, and the wavenumbers at 1.15 kHz; neither is near "
+        "2 kHz. Section 2.3 puts the same edge at 4 kHz (see the errata, P1-regime-boundaries-inconsistent). "
+        "Above 2 kHz the mobility is real, as the paper says (P1-3-real-above-2000).",
+    ),
+    Claim(
+        "P1-3-eq35-tension-regime", "mobility", "P1 section 3, eqs. (34)-(35)",
+        "Below 100 Hz the mobility is that of an infinite beam in tension, (35): k_t / (2 omega mu).",
+        1.0, "-", "about", ABOUT,
+        lambda: _asymptote_ratio(_belt.string_mobility, "tension"),
+        "|(35) / (34)| at 48 Hz, the geometric centre of the model's tension band (10 Hz to the 227 Hz crossover)",
+    ),
+    Claim(
+        "P1-3-eq36-bending-regime", "mobility", "P1 section 3, eqs. (34), (36)",
+        "Between 100 and 2000 Hz the mobility is that of an infinite beam in bending, (36): k_b (1 - i) / (4 omega mu).",
+        1.0, "-", "about", ABOUT,
+        lambda: _asymptote_ratio(_belt.bending_mobility, "bending"),
+        "|(36) / (34)| at 512 Hz, the geometric centre of the model's bending band (227 Hz to 1.15 kHz)",
+        "The modulus agrees; the phase does not (-27 deg against (36)'s -45 deg, P1-3-equal-parts): the two "
+        "crossovers are only a factor 5 apart.",
+    ),
+    Claim(
+        "P1-3-eq37-shear-regime", "mobility", "P1 section 3, eqs. (34), (37)",
+        "Above 2000 Hz the belt behaves as an infinite belt in shear, (37): k_s / (2 omega mu).",
+        1.0, "-", "about", ABOUT,
+        lambda: _asymptote_ratio(_belt.shear_mobility, "shear"),
+        "|(37) / (34)| at 3.4 kHz, the geometric centre of the model's shear band (1.15 kHz to 10 kHz)",
+        "(37) is the high-frequency limit of (34) only without tension. With it the limit is "
+        "1 / (2 sqrt((S + N) mu)): k_1^2 tends to omega^2 mu / (S + N), k_2^2 to k_c^2, and only the k_1 term of "
+        "(34) grows with frequency, so (37) is sqrt((S + N) / S) = 1.094 times the limit (the limit 8.6 % below "
+        "(37) with Table 1's tension). At 3.4 kHz (37) is 12 % above (34).",
+    ),
+    Claim(
         "P1-3-transfer-half", "mobility", "P1 section 3, Figure 8",
         "By 500 Hz the transfer mobility at 1 m is less than half the input mobility.",
         0.5, "-", "at_most", 0.0,
@@ -293,16 +381,25 @@ CLAIMS = (
     Claim(
         "P1-6-tension-below-100", "dispersion", "P1 section 6",
         "Tension waves tend to dominate below 100 Hz.",
-        100.0, "Hz", "at_least", 0.0,
+        100.0, "Hz", "about", ABOUT,
         lambda: _belt.crossover_frequencies(TABLE_1)["tension-bending"],
-        "tension-bending crossover, which must lie at or above 100 Hz",
+        "tension-bending crossover k_t = k_b: omega = N / sqrt(mu B), the edge of the tension regime",
+        "Section 2.3 puts the same edge at 200 Hz, which the crossover matches (P1-2.3-tension-dominates-200); "
+        "the conclusions take section 3's 100 Hz, where the mobility asymptotes (35) and (36) cross, at half "
+        "the wavenumber crossover (114 Hz). The paper's regime edges contradict each other (see the errata, "
+        "P1-regime-boundaries-inconsistent). Checked as a bound (crossover at or above 100 Hz) the statement "
+        "would hold for any crossover above 100 Hz.",
     ),
     Claim(
         "P1-6-shear-above-2000", "dispersion", "P1 section 6",
         "Shear waves dominate above 2 kHz.",
-        2000.0, "Hz", "at_most", 0.0,
+        2000.0, "Hz", "about", ABOUT,
         lambda: _belt.crossover_frequencies(TABLE_1)["bending-shear"],
-        "bending-shear crossover, which must lie at or below 2 kHz",
+        "bending-shear crossover k_b = k_s: omega = S / sqrt(mu B), the edge of the shear regime",
+        "The crossover is at 1.15 kHz, inside section 2.2's 'bending below 1 kHz, shear above 1.5 kHz' "
+        "(P1-2.2-bending-shear); section 2.3 says 4 kHz, sections 3 and 6 2 kHz (see the errata, "
+        "P1-regime-boundaries-inconsistent). The mobility asymptotes (36) and (37) cross at half the "
+        "crossover, 577 Hz.",
     ),
     Claim(
         "P1-6-rotational-2k", "dispersion", "P1 section 6",
@@ -502,6 +599,9 @@ def _exponent(make, values):
     return float(np.log(k[1] / k[0]) / np.log(values[1] / values[0]))
 
 
+#: The sidewalls of the papers' figures: P1 Table 1, and l_s = 0.08 m with b = 0.1, 0.15, 0.2 m (P2 Figures 7, 8, 15).
+_PAPER_SIDEWALLS = (SIDEWALL_TABLE_1,) + tuple(replace(SIDEWALL_FIG7, width=b) for b in (0.1, 0.15, 0.2))
+
 _THIN_PLATE_NOTE = (
     "The preset takes B_s = 17 N m from P1 Table 1 (the only value given), which makes the arc's bending "
     "stiffness about as large as the pressure's at 2 bar. The thin-plate value E_s t_s^3 / 12 = 1.9 N m of P2's "
@@ -595,6 +695,42 @@ CLAIMS = CLAIMS + (
         "the whole as (b/l_s)^2.1: the cube law (20) is the small-angle limit, and theta_0 = 27 degrees at "
         "b = 0.15 m. The preset's B_s = 17 N m lowers the exponent further, to 1.8.",
     ),
+    Claim(
+        "P2-2-typical-angle-45", "sidewall", "P2 section 2, after eq. (8)",
+        "Typical equilibrium angles are around 45 degrees.",
+        45.0, "deg", "about", ABOUT,
+        lambda: _geomean([np.degrees(_sidewall.equilibrium_angle(s)) for s in _PAPER_SIDEWALLS]),
+        "geometric mean of theta_0 of (12) over the papers' sidewalls: P1 Table 1 (l_s/b = 0.1/0.16) and "
+        "P2 Figures 7, 8 and 15 (l_s = 0.08 m; b = 0.1, 0.15, 0.2 m)",
+        "The papers' own geometries give theta_0 = 30.8 degrees (P1 Table 1) and 36.7, 27.2 and 21.3 degrees "
+        "(l_s = 0.08 m with b = 0.1, 0.15, 0.2 m): 21 to 37 degrees. 45 degrees needs l_s / b = 1.11, a sidewall "
+        "longer than the belt is wide. The 6 % error of (8) 'around 45 degrees' (P2-2-eq8-error-45) is then "
+        "quoted at an angle none of the papers' tyres has.",
+    ),
+    Claim(
+        "P2-2-eq14-volume-maximum", "sidewall", "P2 section 2.2, eqs. (12)-(14)",
+        "dV/d theta of (14) vanishes where theta / cos theta = l_s / b: the cavity volume (13) is largest at the "
+        "equilibrium angle theta_0.",
+        float(np.degrees(_sidewall.equilibrium_angle(SIDEWALL_TABLE_1))), "deg", "about", ARITHMETIC,
+        lambda: float(np.degrees(minimize_scalar(lambda t: -_sidewall.cavity_volume(t, SIDEWALL_TABLE_1),
+                                                 bounds=(1e-3, np.pi / 2), method="bounded",
+                                                 options={"xatol": 1e-10}).x)),
+        "the angle of the largest cavity_volume (13) over (0, pi/2), found numerically, P1 Table 1 sidewall; the "
+        "paper value is theta_0 of (12)",
+    ),
+    Claim(
+        "P2-2-eq26-small-angle", "sidewall", "P2 section 2.4, eqs. (25)-(26)",
+        "Making use of the small-angle approximation, (25) becomes K_b = 32 B_s / (theta_0^2 l_s^3), (26).",
+        1.0, "-", "about", ABOUT,
+        lambda: float(_sidewall.arc_bending_stiffness_small_angle(_sidewall.equilibrium_angle(SIDEWALL_TABLE_1),
+                                                                  SIDEWALL_TABLE_1).real
+                      / _sidewall.arc_bending_stiffness(_sidewall.equilibrium_angle(SIDEWALL_TABLE_1),
+                                                        SIDEWALL_TABLE_1).real),
+        "(26) as printed over (25) at theta_0 = 30.8 degrees, P1 Table 1 sidewall",
+        "The series of (25) starts with 30, not 32 (see the errata, P2-eq26-coefficient); at 31 degrees the higher "
+        "terms raise (25) by about 6 %, so the printed 32 happens to lie within 1 % of it and the series' 30 "
+        "5 % below.",
+    ),
 )
 
 
@@ -635,6 +771,21 @@ CLAIMS = CLAIMS + (
         lambda: float(np.sqrt(SIDEWALL_TABLE_1.modulus / SIDEWALL_TABLE_1.density)),
         "sqrt(E_s / rho_s) with the preset's E_s = 6.7e7 N/m^2",
         "With the E_s = 3e7 N/m^2 of the same section it is 137 m/s; P2 uses both moduli.",
+    ),
+    Claim(
+        "P2-3-tension-slower-than-belt", "sidewall_dynamic", "P2 section 3, after eq. (59)",
+        "The sidewall's tension wave, c_T = sqrt(P l_s / (2 theta_0 mu_s)), is slower than the wave in the belt.",
+        1.0, "-", "greater", 0.0,
+        lambda: _belt_wave_speed() / _sidewall_tension_speed(),
+        "phase speed omega / Re k_1 of the belt's m = 0 wave on its sidewalls, geometric mean over the sidewall's "
+        "ring frequency (350 Hz) to 1 kHz, over c_T = sqrt(N_y / mu_s)",
+    ),
+    Claim(
+        "P2-3-longitudinal-faster-than-belt", "sidewall_dynamic", "P2 section 3, before eq. (61)",
+        "The longitudinal wave speed in the sidewall is greater than that of the out-of-plane belt wave.",
+        1.0, "-", "greater", 0.0,
+        lambda: float(np.sqrt(SIDEWALL_TABLE_1.modulus / SIDEWALL_TABLE_1.density)) / _belt_wave_speed(),
+        "c_L = sqrt(E_s / rho_s) (E_s = 6.7e7 N/m^2) over the belt's m = 0 phase speed as above",
     ),
     Claim(
         "P2-3-longitudinal-order-of-magnitude", "sidewall_dynamic", "P2 section 3, Figure 12",
@@ -748,19 +899,25 @@ CLAIMS = CLAIMS + (
     ),
     Claim(
         "P2-4-cut-on-m2-lowest", "coupled", "P2 section 4, Figure 18",
-        "The cut-on frequencies of the m = 2, 4, 6 bending waves lie between 300 Hz and 1.6 kHz (printed '1.6 Hz'): m = 2.",
-        (300.0, 1600.0), "Hz", "within", 0.0,
+        "The cut-on frequencies of the m = 2, 4, 6 bending waves lie between 300 Hz and 1.6 kHz (printed '1.6 Hz'): "
+        "the lowest, m = 2, at about 300 Hz.",
+        300.0, "Hz", "about", ABOUT,
         lambda: float(_coupled.cut_on_frequency(TABLE_1, SIDEWALL_TABLE_1, 2)),
-        "first lossless m = 2 cut-on with K_s at k_x = 0",
+        "first lossless m = 2 cut-on with K_s at k_x = 0; the range of three cut-ons read as its ends",
         "As without a sidewall (P1 Figure 10): m = 2 cuts on at 233 Hz with the preset's N_y = 2e4 N/m; 300 Hz "
         "needs N_y = 3.7e4 N/m (see the cross-belt chapter).",
     ),
     Claim(
         "P2-4-cut-on-m6-highest", "coupled", "P2 section 4, Figure 18",
-        "The cut-on frequencies of the m = 2, 4, 6 bending waves lie between 300 Hz and 1.6 kHz: m = 6.",
-        (300.0, 1600.0), "Hz", "within", 0.0,
+        "The cut-on frequencies of the m = 2, 4, 6 bending waves lie between 300 Hz and 1.6 kHz: the highest, m = 6, "
+        "at about 1.6 kHz.",
+        1600.0, "Hz", "about", ABOUT,
         lambda: float(_coupled.cut_on_frequency(TABLE_1, SIDEWALL_TABLE_1, 6)),
-        "first lossless m = 6 cut-on with K_s at k_x = 0",
+        "first lossless m = 6 cut-on with K_s at k_x = 0; the range of three cut-ons read as its ends",
+        "The model's m = 6 cuts on at 724 Hz (794 Hz without the sidewall), less than half of P2's upper end. Read "
+        "as 'each cut-on lies in 300 Hz - 1.6 kHz' the statement would accept any m = 6 cut-on in a factor 5 band. "
+        "The cross-belt parameters are the preset's choices (B_y of Table 1, N_y = N_s, S_y = S_x; see the "
+        "cross-belt chapter).",
     ),
     Claim(
         "P2-4-cut-on-unchanged", "coupled", "P2 section 4, Figure 18 against P1 Figure 10",
@@ -968,6 +1125,19 @@ CLAIMS = CLAIMS + (
         _STIFF_SIDEWALL_NOTE,
     ),
 )
+
+
+def _sidewall_tension_speed():
+    """c_T = sqrt(N_y / mu_s) of the P1 Table 1 sidewall at theta_0, P2 after (59) [m/s]."""
+    N_y = _sidewall.sidewall_tension(_sidewall.equilibrium_angle(SIDEWALL_TABLE_1), SIDEWALL_TABLE_1)
+    return float(np.sqrt(N_y / SIDEWALL_TABLE_1.mass_per_area))
+
+
+def _belt_wave_speed():
+    """Geometric mean of the phase speed of root 1 (m = 0) of the belt on its sidewalls, ring frequency - 1 kHz [m/s]."""
+    w = _hz(np.geomspace(float(_sidewall.ring_frequency(SIDEWALL_TABLE_1)), 1000.0, 40))
+    k = _coupled.wavenumbers(w, TABLE_1, SIDEWALL_TABLE_1)[:, 0]
+    return _geomean(w / k.real)
 
 
 def _figure_ratio():

@@ -7,7 +7,12 @@ if the package used the printed form.
 
 from dataclasses import dataclass
 
+from .belt import crossover_frequencies
+from .parameters import TABLE_1
+
 __all__ = ["Erratum", "ERRATA"]
+
+_F_TB, _F_BS = (crossover_frequencies(TABLE_1)[k] for k in ("tension-bending", "bending-shear"))
 
 
 @dataclass(frozen=True)
@@ -59,14 +64,6 @@ ERRATA = (
         "tests/test_derivations.py::test_equation_8_follows_from_equations_1_to_7",
     ),
     Erratum(
-        "P1-eq30-kc", "P1 section 3, eq. (30)",
-        r"\alpha_x = \frac{B_x}{S_x}\sum_p k_p^2\beta_{px}",
-        r"\alpha_x = \frac{B_x}{S_x}\sum_p (k_p^2 - k_{cx}^2)\beta_{px}",
-        "From (24), S alpha = (B k^2 - omega^2 rho I) beta for each wave. (25) and (31)-(34) "
-        "carry the k_cx^2 correctly; only (30) drops it.",
-        "tests/test_errata.py::test_shear_angle_follows_equation_24_not_30",
-    ),
-    Erratum(
         "P1-eq35-symbol", "P1 section 3, eq. (35)",
         r"\frac{\dot w}{F} = \frac{k_{rx}}{2\omega\mu_x}",
         r"\frac{\dot w}{F} = \frac{k_{tx}}{2\omega\mu_x} = \frac{1}{2\sqrt{N_x\mu_x}}",
@@ -87,6 +84,26 @@ ERRATA = (
         "Section 2.3 uses R = 0.3 m as the radius in N = PR, which reproduces Table 1's tension; a "
         "car tyre belt of 0.3 m diameter would be far too small.",
         "tests/test_errata.py::test_tension_from_pressure",
+    ),
+    Erratum(
+        "P1-regime-boundaries-inconsistent", "P1 sections 2.3, 3 and 6 (an inconsistency, not an equation)",
+        r"\text{2.3: tension} < 200\ \mathrm{Hz} < \text{bending} < 4\ \mathrm{kHz} < \text{shear};\quad "
+        r"\text{3: tension} < 100\ \mathrm{Hz} < \text{bending} < 2000\ \mathrm{Hz} < \text{shear};\quad "
+        r"\text{6: tension} < 100\ \mathrm{Hz},\ \text{shear} > 2\ \mathrm{kHz}",
+        r"f_{tb} = \frac{N_x}{2\pi\sqrt{\mu_xB_x}} = " + f"{_F_TB:.0f}" + r"\ \mathrm{Hz}\ (k_{tx} = k_{bx}), \quad "
+        r"f_{bs} = \frac{S_x}{2\pi\sqrt{\mu_xB_x}} = " + f"{_F_BS:.0f}" + r"\ \mathrm{Hz}\ (k_{bx} = k_{sx})",
+        "The paper places the ends of its three regimes in three places with one parameter set: section 2.3 (from "
+        "Figures 4 and 6) at 200 Hz and 4 kHz, section 3 (Figure 8) at 100 and 2000 Hz, the conclusions at 100 Hz and "
+        "2 kHz; section 2.2 puts the bending-shear transition of the untensioned belt between 1 and 1.5 kHz. Sections 3 "
+        "and 6 agree with each other; section 2.3 differs from them by a factor 2 at both ends, beyond any 'about'. "
+        "The model's crossovers, where the characteristic "
+        f"wavenumbers (11)-(13) meet, are {_F_TB:.0f} Hz and {_F_BS:.0f} Hz: the first agrees with section 2.3, the "
+        "second with section 2.2 and with neither 2 kHz nor 4 kHz. The mobility asymptotes (35)-(37) cross at exactly "
+        f"half the wavenumber crossovers ({_F_TB / 2:.0f} Hz and {_F_BS / 2:.0f} Hz), which may be where section 3's "
+        "100 Hz comes from. The claims ledger judges the statements about waves (2.3, 6) against the wavenumber "
+        "crossovers and section 3's statements about the mobility against the crossings of its asymptotes, each with "
+        "the 'about' tolerance.",
+        "tests/test_errata.py::test_the_papers_regime_boundaries_are_inconsistent",
     ),
     Erratum(
         "P1-eq44-sidewall-sign", "P1 section 4, eqs. (44)-(45)",
