@@ -4,8 +4,10 @@ import numpy as np
 import pytest
 import sympy as sp
 from numpy.testing import assert_allclose
+from scipy.integrate import quad
 
-from tyrewave import TABLE_1, belt, derivations
+from tyrewave import TABLE_1, belt, derivations, sidewall as sw
+from tyrewave.parameters import SIDEWALL_FIG7, SIDEWALL_TABLE_1
 from tyrewave.conventions import complex_modulus
 
 
@@ -103,3 +105,93 @@ def test_cut_on_of_the_belt_on_a_foundation_factors():
     value = got["constant"].subs({K: Kv, mu: b.mass_per_area, w: wv, S: b.shear_stiffness, rhoI: b.rotary_inertia,
                                    B: b.bending_stiffness})
     assert complex(c) == pytest.approx(complex(value), rel=1e-10)
+
+
+# ------------------------------------------------------------ P2 (10), (27): the inertia of one sidewall
+
+
+def _mass_at(expr, theta, sidewall):
+    p = derivations.sidewall_symbols()
+    values = {p["theta"]: sp.Float(theta, 50), p["ls"]: sidewall.length, p["mus"]: sidewall.mass_per_area}
+    return float(expr.subs(values).evalf(30))  # 50 digits: the closed form cancels to theta^-4 at small angles
+
+
+def test_arc_holds_the_hub_and_moves_the_belt_edge_radially():
+    """Figure 2: s = 0 at the hub, fixed; s = l_s at the belt edge, at the height (3), moving along the chord."""
+    p = derivations.sidewall_symbols()
+    t, ls = p["theta"], p["ls"]
+    x, y, s = derivations.sidewall_arc_position()
+    assert sp.simplify(x.subs(s, 0)) == 0 and sp.simplify(y.subs(s, 0)) == 0
+    assert sp.simplify(x.subs(s, ls)) == 0 and sp.simplify(y.subs(s, ls) - ls * sp.sin(t) / t) == 0
+    assert sp.simplify(x.subs(s, ls / 2) - ls * (1 - sp.cos(t)) / (2 * t)) == 0  # the bulge (4)
+    speed = sp.simplify(sp.diff(x, s) ** 2 + sp.diff(y, s) ** 2)
+    assert speed == 1  # s is arc length: inextensible
+
+
+def test_energy_mass_closed_form_is_the_packages():
+    r = derivations.sidewall_dynamic_mass()
+    assert sp.simplify(r["lateral"] + r["vertical"] - r["derived"]) == 0
+    for s in (SIDEWALL_TABLE_1, SIDEWALL_FIG7):
+        # 0.02 and 0.09 take the package's series branch, the others its closed form
+        for t in (0.02, 0.09, 0.1, sw.equilibrium_angle(s), 1.0, np.pi / 2):
+            assert_allclose(sw.dynamic_mass(t, s), _mass_at(r["derived"], t, s), rtol=1e-10)
+
+
+def test_energy_mass_small_angle_limit():
+    """m_dyn -> mu_s l_s (3 / (10 theta^2) + 61/350): the leading term is the bulge's modal mass times (w_s/w)^2.
+
+    At small angles the arc is a parabola of midpoint amplitude w_s; its modal mass is
+    mu_s l_s int_0^1 (4u(1 - u))^2 du = (8/15) mu_s l_s, and w_s / w -> -3 / (4 theta).
+    """
+    p = derivations.sidewall_symbols()
+    t, ls, mu = p["theta"], p["ls"], p["mus"]
+    r = derivations.sidewall_dynamic_mass()
+    lead = sp.limit(r["derived"] * t**2 / (mu * ls), t, 0)
+    assert lead == sp.Rational(3, 10)
+    assert lead == sp.Rational(8, 15) * sp.Rational(3, 4) ** 2
+    assert sp.limit(r["derived"] / (mu * ls) - lead / t**2, t, 0) == sp.Rational(61, 350)
+    assert sp.limit(r["vertical"] / (mu * ls), t, 0) == sp.Rational(2, 7)
+    series = r["series"].removeO()
+    assert sp.simplify(series - mu * ls * (sp.Rational(3, 10) / t**2 + sp.Rational(61, 350)
+                                           + sp.Rational(143, 15750) * t**2)) == 0
+
+
+def test_energy_mass_against_the_kinetic_energy_integrated_numerically():
+    """Independent of sympy: the arc built from its chord and radius, differenced in theta, integrated by quad."""
+
+    def point(s_len, t, ls):
+        R = ls / (2 * t)
+        h = 2 * R * np.sin(t)  # the chord, from the hub (0, 0) to the belt edge (0, h)
+        cx = -np.sqrt(R**2 - (h / 2) ** 2)  # the centre, opposite the bulge
+        a = -np.arcsin(h / (2 * R)) + s_len / R  # the angle at the centre, from the hub
+        return np.array([cx + R * np.cos(a), h / 2 + R * np.sin(a)])
+
+    d = 1e-6
+    for s in (SIDEWALL_TABLE_1, SIDEWALL_FIG7):
+        ls = s.length
+        for t in (0.3, sw.equilibrium_angle(s), 1.2):
+            v2 = lambda s_len: np.sum(((point(s_len, t + d, ls) - point(s_len, t - d, ls)) / (2 * d)) ** 2)
+            dh = (sw.height(t + d, s) - sw.height(t - d, s)) / (2 * d)
+            m = s.mass_per_area * quad(v2, 0.0, ls, epsabs=0, epsrel=1e-11)[0] / dh**2
+            assert_allclose(sw.dynamic_mass(t, s), m, rtol=1e-6)
+
+
+def test_printed_mass_of_27_is_not_one_sidewalls_kinetic_energy():
+    """(27) adds the inertia of (10), both sidewalls' and with the misprinted (6), to one sidewall's K_s.
+
+    Its leading term is 3 m_s / theta^2 = (3/2) mu_s l_s / theta^2, five times one arc's
+    kinetic energy (3/10) mu_s l_s / theta^2; halving it for one sidewall still leaves 2.5.
+    """
+    p = derivations.sidewall_symbols()
+    t, ls, mu = p["theta"], p["ls"], p["mus"]
+    r = derivations.sidewall_dynamic_mass()
+    assert sp.simplify(r["derived"] - r["printed_27"]) != 0
+    assert sp.limit(r["printed_27"] / r["derived"], t, 0) == 5
+    assert sp.limit(r["equilibrium"] / r["derived"], t, 0) == sp.Rational(5, 4)
+    for s in (SIDEWALL_TABLE_1, SIDEWALL_FIG7):
+        t0 = sw.equilibrium_angle(s)
+        energy = sw.dynamic_mass(t0, s)
+        assert_allclose(energy, _mass_at(r["derived"], t0, s), rtol=1e-10)
+        assert sw.dynamic_mass(t0, s, form="paper") / 2 > 1.9 * energy  # the printed (27), even halved
+        assert_allclose(sw.dynamic_mass(t0, s, form="paper"), _mass_at(r["printed_27"], t0, s), rtol=1e-12)
+        assert_allclose(sw.dynamic_mass(t0, s, form="equilibrium"), _mass_at(r["equilibrium"], t0, s), rtol=1e-12)

@@ -129,6 +129,31 @@ def test_dynamic_stiffness_forms_and_the_resonance():
                     + sw.tension_stiffness_small_angle(t0, S))
 
 
+def test_dynamic_mass_forms():
+    """The energy mass (default) beside the lumped equilibrium of P2 (1)-(2), (10) and the printed (27)."""
+    t = np.array([0.2, sw.equilibrium_angle(S), 1.2])
+    m = S.modal_mass
+    assert_allclose(sw.dynamic_mass(t, S, form="equilibrium"), m * (1 - sw.displacement_ratio(t) / np.tan(t)))
+    assert_allclose(sw.dynamic_mass(t, S, form="paper"), m * (1 + 3 * (6 - 5 * t**2 + t**4) / (t**2 * (6 - t**2))))
+    assert_allclose(sw.dynamic_mass(t, S), sw.dynamic_mass(t, S, form="energy"))
+    assert np.all(sw.dynamic_mass(t, S) > 2 / 7 * S.mass_per_area * S.length)  # more than the radial motion alone
+    with pytest.warns(DeprecationWarning, match="equilibrium"):
+        old = sw.dynamic_mass(t, S, form="exact")
+    assert_allclose(old, sw.dynamic_mass(t, S, form="equilibrium"))
+    with pytest.warns(DeprecationWarning, match="equilibrium"):
+        old = sw.dynamic_stiffness(2 * np.pi * 100.0, S, form="exact")
+    assert_allclose(old, sw.dynamic_stiffness(2 * np.pi * 100.0, S, form="equilibrium"))
+    with pytest.raises(ValueError, match="form must be"):
+        sw.dynamic_mass(0.5, S, form="both")
+
+
+@pytest.mark.parametrize("theta", [0.5, np.linspace(0.05, 1.5, 7), np.full((2, 3), 0.4)])
+def test_dynamic_mass_preserves_shape_and_is_continuous_at_the_series_switch(theta):
+    assert np.shape(sw.dynamic_mass(theta, S)) == np.shape(theta)
+    edge = sw._SERIES_BELOW
+    assert_allclose(sw.dynamic_mass(edge * (1 - 1e-12), S), sw.dynamic_mass(edge, S), rtol=1e-10)
+
+
 def test_stiffness_grows_with_pressure_and_falls_with_aspect_ratio():
     t = [sw.tension_stiffness(sw.equilibrium_angle(replace(S, pressure=p)), replace(S, pressure=p)).real
          for p in (0.5 * BAR, 1 * BAR, 2 * BAR)]

@@ -742,9 +742,10 @@ CLAIMS = CLAIMS + (
         "The sidewall only significantly affects the m = 0 wave below the travelling-wave cut-on at about 150 Hz.",
         150.0, "Hz", "about", ABOUT,
         lambda: _coupled.belt_sidewall_resonance(TABLE_1, SIDEWALL_TABLE_1),
-        "first lossless m = 0 cut-on from the roots, K_s(omega) of (27) with the arcs' dynamic mass",
-        "The sidewalls' dynamic mass (10) (1.8 kg/m each beside the belt's 2.56) brings (64)'s 286 Hz down to "
-        "184 Hz; the stiffness is still that of the note on (64).",
+        "first lossless m = 0 cut-on from the roots, K_s(omega) after (27) with each arc's kinetic-energy mass",
+        "The sidewalls' dynamic mass (1.36 kg/m each, from the arc's kinetic energy, beside the belt's 2.56) brings "
+        "(64)'s 286 Hz down to 199 Hz; with (27)'s printed mass, which counts both arcs in each sidewall (see the "
+        "errata), it would be 126 Hz. The stiffness is still that of the note on (64).",
     ),
     Claim(
         "P2-4-cut-on-m2-lowest", "coupled", "P2 section 4, Figure 18",

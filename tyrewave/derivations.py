@@ -19,6 +19,13 @@ __all__ = [
     "line_force_solution",
     "shear_angles",
     "equation_34_printed",
+    "sidewall_symbols",
+    "sidewall_displacement_ratio",
+    "sidewall_volume_slope",
+    "sidewall_tension_stiffness",
+    "sidewall_arc_bending",
+    "sidewall_arc_position",
+    "sidewall_dynamic_mass",
 ]
 
 
@@ -236,8 +243,8 @@ def equation_34_printed():
 
 # --------------------------------------------------------------------------- P2 section 2: the sidewall
 def sidewall_symbols():
-    """theta, l_s, b, P, B_s (positive)."""
-    return dict(zip(("theta", "ls", "b", "P", "Bs"), sp.symbols("theta l_s b P B_s", positive=True)))
+    """theta, l_s, b, P, B_s, mu_s (positive)."""
+    return dict(zip(("theta", "ls", "b", "P", "Bs", "mus"), sp.symbols("theta l_s b P B_s mu_s", positive=True)))
 
 
 def sidewall_displacement_ratio():
@@ -307,3 +314,68 @@ def sidewall_arc_bending():
     series = sp.limit(printed_25 * t0**2, t0, 0) / t0**2
     return {"derived": derived, "printed_25": printed_25, "series": series,
             "printed_26": 32 * Bs / (t0**2 * ls**3)}
+
+
+def sidewall_arc_position():
+    """The material point at arc length s of one sidewall, P2 Figure 2: (x, y) as sympy expressions.
+
+    The hub end (s = 0) is the origin and fixed; the chord is the y axis, so the
+    belt edge (s = l_s) sits at y = l_s sin(theta) / theta, the height (3), and
+    moves radially only. The arc, of radius R = l_s / (2 theta), bulges towards
+    +x: its centre is at (-R cos theta, R sin theta), and the point at arc length
+    s is at the angle psi = -theta + s / R from it. Its midpoint bulges by
+    R (1 - cos theta), the bulge (4).
+
+    Returns
+    -------
+    x, y, s : sympy.Expr, sympy.Expr, sympy.Symbol
+    """
+    p = sidewall_symbols()
+    t, ls = p["theta"], p["ls"]
+    s = sp.Symbol("s", positive=True)
+    R = ls / (2 * t)
+    psi = -t + s / R
+    return R * (sp.cos(psi) - sp.cos(t)), R * (sp.sin(t) + sp.sin(psi)), s
+
+
+@lru_cache(maxsize=None)
+def sidewall_dynamic_mass():
+    """The dynamic mass of one sidewall by Rayleigh's principle, beside the forms of P2 (10) and (27).
+
+    The arc of :func:`sidewall_arc_position`, inextensible and circular, swings
+    with its half-angle theta: a material point keeps its arc length s. Its
+    velocity is ``(dr/dtheta) theta_dot``, so the kinetic energy per unit
+    length of belt is ``T = (1/2) mu_s theta_dot^2 int_0^l_s |dr/dtheta|^2 ds``,
+    and with the belt displacement ``w_dot = (d height / d theta) theta_dot``,
+    ``T = (1/2) m_dyn w_dot^2``.
+
+    Returns
+    -------
+    dict of sympy.Expr
+        ``"integral"``: ``int_0^l_s |dr/dtheta|^2 ds`` [m^3];
+        ``"derived"``: m_dyn [kg/m], the integral times mu_s over ``(d height/dtheta)^2``;
+        ``"series"``: its small-angle series to theta^2 (with the O term);
+        ``"lateral"``, ``"vertical"``: the shares of the x and y motion in m_dyn;
+        ``"equilibrium"``: ``m_s (1 - (w_s/w) cot theta)`` from (1)-(2), (10) with the
+        derived (6), both sidewalls; ``"printed_27"``: the mass coefficient of (27);
+        with ``m_s = mu_s l_s / 2``.
+    """
+    p = sidewall_symbols()
+    t, ls, mu = p["theta"], p["ls"], p["mus"]
+    x, y, s = sidewall_arc_position()
+    dh = sp.diff(ls * sp.sin(t) / t, t)  # (3)
+    share = lambda c: sp.simplify(mu * sp.integrate(sp.expand(sp.diff(c, t) ** 2), (s, 0, ls)) / dh**2)
+    lateral, vertical = share(x), share(y)
+    integral = sp.simplify(sp.integrate(sp.expand(sp.simplify(sp.diff(x, t) ** 2 + sp.diff(y, t) ** 2)), (s, 0, ls)))
+    derived = sp.simplify(mu * integral / dh**2)
+    ms = mu * ls / 2
+    ratio, _ = sidewall_displacement_ratio()
+    return {
+        "integral": integral,
+        "derived": derived,
+        "series": sp.series(derived, t, 0, 3),
+        "lateral": lateral,
+        "vertical": vertical,
+        "equilibrium": ms * (1 - ratio * sp.cos(t) / sp.sin(t)),
+        "printed_27": ms * (1 + 3 * (6 - 5 * t**2 + t**4) / (t**2 * (6 - t**2))),
+    }

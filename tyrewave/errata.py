@@ -126,10 +126,36 @@ ERRATA = (
         "Differentiating the height (3) and the bulge (4) of the arc and dividing, as (5) says, gives the "
         "second form (sympy: tyrewave.derivations.sidewall_displacement_ratio); the printed (6) is about four "
         "times larger at small angles. (8), the tension (9), the dynamic force (10) and the mass term of (27) "
-        "carry the printed ratio. The package computes the dynamic mass from the derived ratio "
-        "(form='exact'; form='paper' keeps (27)): the sidewall's own resonance moves from 141 Hz (printed) to "
-        "240 Hz (derived) for the P1 Table 1 sidewall.",
+        "carry the printed ratio. With the derived ratio the lumped equilibrium mass of (10) "
+        "(form='equilibrium' of sidewall.dynamic_mass) moves the sidewall's own resonance from 141 Hz (printed) "
+        "to 240 Hz for the P1 Table 1 sidewall; the package's default mass is one sidewall's kinetic energy "
+        "(P2-eq27-mass), 277 Hz.",
         "tests/test_sidewall.py::test_printed_equation_6_does_not_follow_from_3_to_5",
+    ),
+    Erratum(
+        "P2-eq27-mass", "P2 section 2, eqs. (1)-(2), (10), (27)",
+        r"K_s = \dots - \omega^2 m_s\left(1 + \frac{3}{\theta_0^2}\,"
+        r"\frac{6 - 5\theta_0^2 + \theta_0^4}{6 - \theta_0^2}\right) \approx \dots - \omega^2\,\frac{3m_s}{\theta_0^2}",
+        r"K_s = \dots - \omega^2 m_{dyn},\quad m_{dyn} = \frac{\mu_s\int_0^{l_s}|\partial\mathbf r/\partial\theta|^2ds}"
+        r"{(d\hat w/d\theta)^2} = \mu_sl_s\,\frac{4\theta^3 + 3\theta^2\sin2\theta + 9\theta\cos2\theta + 3\theta"
+        r" - 6\sin2\theta}{12\theta(\theta\cos\theta - \sin\theta)^2} \approx m_s\left(\frac{3}{5\theta_0^2}"
+        r" + \frac{61}{175}\right)",
+        "(15) halves the static force of (10) to give one sidewall's stiffness, but (27) adds the inertia term of "
+        "(10) whole, and (10) is the force of both sidewalls: it comes from the belt's equilibrium (1), held by "
+        "2 N_y cos theta, with one arc's horizontal equilibrium (2). The coupled belt then counts that inertia "
+        "twice (2 K_s / b). Halving it is not enough: the lumped equilibrium (1)-(2), which keeps the arc circular "
+        "under a point inertia force, is not energy-consistent (the force an arc's lateral inertia passes to the "
+        "belt, -(m_s/2)(w_s/w) cot theta, is not the virtual-work conjugate m_s (w_s/w)^2), and (27) also carries "
+        "the misprinted ratio (6) (P2-eq6-ratio). Rayleigh's principle on the arc of fixed length l_s swinging "
+        "with theta, hub end fixed, belt edge moving radially (sympy: "
+        "tyrewave.derivations.sidewall_dynamic_mass; checked by integrating the kinetic energy numerically) gives "
+        "one sidewall's mass, leading term (3/10) mu_s l_s / theta^2 = (8/15) mu_s l_s (3/(4 theta))^2, the "
+        "parabolic bulge's modal mass times (w_s/w)^2. The printed coefficient's leading term is five times that "
+        "(2.5 times halved). For the P1 Table 1 sidewall (theta_0 = 0.537 rad) one sidewall's mass is 1.36 kg/m "
+        "against 5.29 kg/m printed (2.65 halved) and 1.82 kg/m from (10) with the derived (6) (0.91 halved); "
+        "the sidewall's own resonance sqrt(K_s(0)/m) is 277 Hz (141 Hz with (27) as printed) and the belt/sidewall "
+        "resonance 199 Hz (126 Hz).",
+        "tests/test_derivations.py::test_printed_mass_of_27_is_not_one_sidewalls_kinetic_energy",
     ),
     Erratum(
         "P2-eq16-derivatives", "P2 section 2.3, eq. (16)",

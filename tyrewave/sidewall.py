@@ -7,10 +7,13 @@ length of belt and per sidewall unless said otherwise. Time convention
 ``exp(+i omega t)`` (:mod:`tyrewave.conventions`): a lossy stiffness is
 ``K (1 + i eta)`` and a mass contributes ``-omega^2 m``.
 
-Exact forms, from the geometry and the equilibrium P2 (1)-(5), stand beside
-the paper's small-angle approximations (P2 (7)): the approximations are for
-reading, the exact forms for computing.
+Exact forms, from the geometry and the equilibrium P2 (1)-(5), and for the
+sidewall's inertia from the kinetic energy of the same arc deformation,
+stand beside the paper's small-angle approximations (P2 (7)): the
+approximations are for reading, the exact forms for computing.
 """
+
+import warnings
 
 import numpy as np
 from scipy.optimize import brentq
@@ -186,25 +189,94 @@ def sidewall_tension(theta, sidewall):
     return sidewall.pressure * arc_radius(theta, sidewall)
 
 
-def dynamic_mass(theta, sidewall, *, form="exact"):
-    """Mass per unit length the belt carries through the sidewalls' motion, from P2 (1)-(2), (10) [kg/m].
+#: Below this angle [rad] the energy mass is evaluated from its series (its closed form loses digits as theta^-4).
+_SERIES_BELOW = 0.1
 
-    The belt's own share m_s plus the bulging arcs' inertia turned into a
-    vertical force by their tension: ``m_s (1 - (w_s/w) cot(theta))``. With
-    ``form="paper"`` the small-angle ratio of P2 (8), which gives the
-    coefficient of (27), ``m_s (1 + 3 (6 - 5 theta^2 + theta^4) / (theta^2 (6 - theta^2)))``.
+
+def _energy_mass_coefficient(t):
+    """m_dyn / (mu_s l_s) of one sidewall by Rayleigh's principle, closed form or series [-]."""
+    t = np.asarray(t, dtype=float)
+    closed = (4 * t**3 + 3 * t**2 * np.sin(2 * t) + 9 * t * np.cos(2 * t) + 3 * t - 6 * np.sin(2 * t)) / (
+        12 * t * (t * np.cos(t) - np.sin(t)) ** 2)
+    series = (3 / (10 * t**2) + 61 / 350 + 143 * t**2 / 15750 + 589 * t**4 / 1010625
+              + 961 * t**6 / 26276250)
+    return np.where(t < _SERIES_BELOW, series, closed)
+
+
+def dynamic_mass(theta, sidewall, *, form="energy"):
+    """Dynamic mass of one sidewall per unit length of belt, as the belt edge feels it [kg/m].
+
+    Parameters
+    ----------
+    theta : array_like
+        Half-angle of the sidewall arc [rad], in (0, pi/2].
+    sidewall : Sidewall
+    form : {"energy", "equilibrium", "paper"}
+        ``"energy"`` (default): Rayleigh's principle on the arc's own motion. The
+        arc, of fixed length l_s, stays circular; its hub end is fixed and its
+        belt end moves radially only (the chord stays perpendicular to the belt,
+        the two sidewalls holding the belt symmetrically), so the half-angle
+        theta is the one coordinate and the belt displacement is
+        ``w = (d height / d theta) delta theta`` (P2 (3), (5)). The kinetic
+        energy of the arc, ``T = (1/2) mu_s int_0^l_s |dr/dt|^2 ds``, is then
+        ``(1/2) m_dyn w_dot^2`` with
+
+        ``m_dyn = mu_s int |dr/dtheta|^2 ds / (d height/dtheta)^2
+        = mu_s l_s (4 theta^3 + 3 theta^2 sin 2theta + 9 theta cos 2theta + 3 theta - 6 sin 2theta)
+        / (12 theta (theta cos theta - sin theta)^2)``,
+
+        about ``mu_s l_s (3 / (10 theta^2) + 61/350)`` = ``m_s (3/(5 theta^2) + 61/175)``
+        at small angles (derived in :func:`tyrewave.derivations.sidewall_dynamic_mass`);
+        the radial motion of the arc's points gives 2/7 mu_s l_s of it there (what
+        (1) writes as m_s w_ddot), the lateral bulge the rest.
+        ``"equilibrium"``: the lumped equilibrium of P2 (1)-(2), (10) with the derived
+        ratio w_s/w (:func:`displacement_ratio`), ``m_s (1 - (w_s/w) cot theta)``, as
+        printed for both sidewalls (see Notes). ``"paper"``: the mass coefficient of
+        P2 (27) as printed, ``m_s (1 + 3 (6 - 5 theta^2 + theta^4) / (theta^2 (6 - theta^2)))``.
+        ``"exact"`` is the former name of ``"equilibrium"`` and is deprecated.
+
+    Returns
+    -------
+    ndarray
+        m_dyn [kg/m]: the force the sidewall's inertia puts on the belt edge is
+        ``m_dyn w_ddot`` per unit length, ``-omega^2 m_dyn w`` under ``exp(+i omega t)``.
+
+    Notes
+    -----
+    P2 (10) is the force of both sidewalls: it comes from the vertical
+    equilibrium (1) of the belt, held by ``2 N_y cos theta``, with the
+    horizontal equilibrium (2) of one arc. (15) halves the static part to give
+    one sidewall's stiffness (17), but (27) adds the inertia term of (10)
+    whole, and with the ratio (8) of the misprinted (6). We believe that the
+    mass term of (27) is incorrect because (i) it counts both sidewalls' inertia
+    in one sidewall's K_s, which the coupled belt then takes twice (2 K_s / b,
+    P1 (9)), and (ii) a lumped equilibrium that holds the arc circular does
+    not conserve energy: the force one arc's lateral inertia passes to the
+    belt, ``-(m_s/2)(w_s/w) cot theta w_ddot`` from (1)-(2), is not the virtual-work
+    conjugate ``m_s (w_s/w)^2 w_ddot`` of that inertia. The kinetic energy of the same
+    deformation that gives the stiffnesses (17) and (25) has neither fault.
+    At the equilibrium angle of the P1 Table 1 sidewall (theta_0 = 0.537 rad) it
+    gives 1.36 kg/m, against 5.29 kg/m for (27) as printed (2.65 halved) and
+    1.82 kg/m for the equilibrium form (0.91 halved).
     """
     t = _angle(theta)
-    m = sidewall.modal_mass
     if form == "exact":
+        warnings.warn("dynamic_mass(form='exact') is deprecated: it is the lumped equilibrium mass, now "
+                      "form='equilibrium'; the default is the kinetic-energy mass form='energy'",
+                      DeprecationWarning, stacklevel=2)
+        form = "equilibrium"
+    m = sidewall.modal_mass
+    if form == "energy":
+        return sidewall.mass_per_area * sidewall.length * _energy_mass_coefficient(t)
+    if form == "equilibrium":
         return m * (1 - displacement_ratio(t) / np.tan(t))
     if form == "paper":
         return m * (1 + 3 * (6 - 5 * t**2 + t**4) / (t**2 * (6 - t**2)))
-    raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
+    raise ValueError(f"form must be 'energy', 'equilibrium' or 'paper', got {form!r}")
 
 
-def dynamic_stiffness(omega, sidewall, *, theta=None, form="exact"):
-    """Input dynamic stiffness of the sidewall below its ring frequency, P2 (27) [N/m^2].
+def dynamic_stiffness(omega, sidewall, *, theta=None, form="energy"):
+    """Input dynamic stiffness of one sidewall below its ring frequency, after P2 (27) [N/m^2].
 
     Parameters
     ----------
@@ -213,26 +285,41 @@ def dynamic_stiffness(omega, sidewall, *, theta=None, form="exact"):
     sidewall : Sidewall
     theta : float, optional
         Sidewall angle [rad]; the unloaded equilibrium angle (12) by default.
-    form : {"exact", "paper"}
-        ``"exact"``: K_b of (25) + K_T of (17) - omega^2 times the dynamic mass
-        from the exact geometry; ``"paper"``: (27) as printed, the small-angle
-        forms (18), (26) and the mass of (10) with (8).
+    form : {"energy", "equilibrium", "paper"}
+        ``"energy"`` (default): K_b of (25) + K_T of (17) - omega^2 times the
+        kinetic-energy mass of one sidewall (:func:`dynamic_mass`);
+        ``"equilibrium"``: the same stiffnesses with the lumped equilibrium mass of
+        (10) (the former default, ``"exact"``, deprecated); ``"paper"``: (27) as
+        printed, the small-angle forms (18), (26) and the mass of (10) with (8).
 
     Returns
     -------
     ndarray of complex
         K_s per unit length of belt [N/m^2] under ``exp(+i omega t)``; valid
         below :func:`ring_frequency`.
+
+    Notes
+    -----
+    We believe that the mass term of P2 (27) is incorrect because it carries
+    the inertia of both sidewalls, from (10), into one sidewall's stiffness,
+    with the misprinted ratio (6); see :func:`dynamic_mass`. The default form
+    takes one sidewall's mass from its kinetic energy, which lowers the mass
+    term of the P1 Table 1 sidewall by a factor 3.9 from (27) as printed.
     """
     w = _validate.frequency(omega)
     t = equilibrium_angle(sidewall) if theta is None else float(_angle(theta))
     if form == "exact":
+        warnings.warn("dynamic_stiffness(form='exact') is deprecated: it used the lumped equilibrium mass, now "
+                      "form='equilibrium'; the default is the kinetic-energy mass form='energy'",
+                      DeprecationWarning, stacklevel=2)
+        form = "equilibrium"
+    if form in ("energy", "equilibrium"):
         K = arc_bending_stiffness(t, sidewall) + tension_stiffness(t, sidewall)
     elif form == "paper":
         K = arc_bending_stiffness_small_angle(t, sidewall) + complex_modulus(
             tension_stiffness_small_angle(t, sidewall), sidewall.tension_loss_factor)
     else:
-        raise ValueError(f"form must be 'exact' or 'paper', got {form!r}")
+        raise ValueError(f"form must be 'energy', 'equilibrium' or 'paper', got {form!r}")
     return K - w**2 * dynamic_mass(t, sidewall, form=form)
 
 
