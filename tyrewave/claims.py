@@ -49,7 +49,7 @@ from . import coupled as _coupled
 from . import crossbelt as _crossbelt
 from . import measurement as _measurement
 from . import sidewall as _sidewall
-from .parameters import BAR, SIDEWALL_FIG7, SIDEWALL_TABLE_1, TABLE_1, belt_tension_from_pressure
+from .parameters import BAR, P1_TEST_TYRE, SIDEWALL_FIG7, SIDEWALL_TABLE_1, TABLE_1, belt_tension_from_pressure
 
 __all__ = ["Claim", "Verdict", "CLAIMS", "ledger", "markdown_table", "method_table", "SPEED_OF_SOUND_AIR"]
 
@@ -331,6 +331,10 @@ CLAIMS = (
         100.0, "Hz", "about", ABOUT,
         lambda: _asymptote_crossing(_belt.string_mobility, _belt.bending_mobility),
         "where |(35)| = |(36)|, lossless belt: omega = N / (2 sqrt(mu B)), half the tension-bending crossover",
+        "Section 3 speaks of the mobility, so its edges are read where the mobility's asymptotes cross, not where "
+        "the wavenumbers do. Read against the tension-bending crossover of the wavenumbers (227 Hz, "
+        "P1-2.3-tension-dominates-200) the 100 Hz would disagree; section 2.3 gives 200 Hz for the same edge "
+        "(errata, P1-regime-boundaries-inconsistent).",
     ),
     Claim(
         "P1-3-shear-above-2000", "mobility", "P1 section 3, Figure 8, eqs. (36)-(37)",
@@ -508,7 +512,7 @@ CLAIMS = CLAIMS + (
 
 
 def _virtual(method, band):
-    r = _measurement.virtual_experiment(TABLE_1, method=method, ring=True, excitation="line", first=0.3,
+    r = _measurement.virtual_experiment(P1_TEST_TYRE, method=method, ring=True, excitation="line", first=0.3,
                                         spacing=0.15, averages=40, noise=0.01, seed=0)
     return float(r.group_speed(band)[0])
 
@@ -518,7 +522,7 @@ CLAIMS = CLAIMS + (
         "P1-5-no-resonance-above-400", "measurement", "P1 section 5",
         "Circumferential resonances cease above about 400 Hz, where the phase delay method becomes valid.",
         400.0, "Hz", "about", ABOUT,
-        lambda: _measurement.ring_ripple_frequency(TABLE_1, 0.0, tol=NO_RESONANCE),
+        lambda: _measurement.ring_ripple_frequency(P1_TEST_TYRE, 0.0, tol=NO_RESONANCE),
         "lowest frequency above which |Y_ring / Y_infinite - 1| < 10 % at the pad",
     ),
     Claim(
@@ -532,7 +536,7 @@ CLAIMS = CLAIMS + (
         "P1-5-radial-phase", "measurement", "P1 section 5, Figure 13, eq. (51)",
         "... or a phase speed of 74 m/s (half the group velocity, as for a bending wave).",
         74.0, "m/s", "about", ABOUT,
-        lambda: float(_belt.phase_speed(_hz(_centre(400, 700)), TABLE_1)[0]),
+        lambda: float(_belt.phase_speed(_hz(_centre(400, 700)), P1_TEST_TYRE)[0]),
         "model phase speed of root 1 at 529 Hz",
         "The paper halves the group velocity, c_p = c_g / 2, which holds for a pure bending wave. At 530 Hz "
         "the model belt is also tensioned and shear-flexible: c_g / c_p is 1.4, not 2, and the phase speed "
@@ -549,7 +553,7 @@ CLAIMS = CLAIMS + (
         "P1-5-longitudinal-phase", "measurement", "P1 section 5, Figure 15",
         "... corresponding to a 70 m/s phase speed for bending.",
         70.0, "m/s", "about", ABOUT,
-        lambda: float(_belt.phase_speed(_hz(_centre(300, 500)), TABLE_1)[0]),
+        lambda: float(_belt.phase_speed(_hz(_centre(300, 500)), P1_TEST_TYRE)[0]),
         "model phase speed of root 1 at 387 Hz",
         "As for the radial method: the factor 2 between group and phase speed is that of pure bending; "
         "the model's phase speed at 390 Hz is 87 m/s.",
@@ -568,14 +572,14 @@ CLAIMS = CLAIMS + (
         "P1-6-speeds-70", "measurement", "P1 section 6",
         "Wave speeds at about 70 m/s were measured and predicted below 500 Hz.",
         70.0, "m/s", "about", ABOUT,
-        lambda: float(_belt.phase_speed(_hz(_centre(100, 500)), TABLE_1)[0]),
+        lambda: float(_belt.phase_speed(_hz(_centre(100, 500)), P1_TEST_TYRE)[0]),
         "model phase speed of root 1 at 224 Hz",
     ),
     Claim(
         "P1-6-speeds-140", "measurement", "P1 section 6",
         "Wave speeds of about 140 m/s were measured and predicted around 2 kHz.",
         140.0, "m/s", "about", ABOUT,
-        lambda: float(_belt.phase_speed(_hz(2000.0), TABLE_1)[0]),
+        lambda: float(_belt.phase_speed(_hz(2000.0), P1_TEST_TYRE)[0]),
         "model phase speed of root 1 at 2 kHz",
     ),
     Claim(

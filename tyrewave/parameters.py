@@ -9,7 +9,8 @@ from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
-__all__ = ["Belt", "Sidewall", "TABLE_1", "SIDEWALL_TABLE_1", "SIDEWALL_FIG7", "belt_tension_from_pressure", "BAR"]
+__all__ = ["Belt", "Sidewall", "TABLE_1", "P1_TEST_TYRE", "SIDEWALL_TABLE_1", "SIDEWALL_FIG7",
+           "belt_tension_from_pressure", "BAR"]
 
 #: One bar [Pa].
 BAR = 1.0e5
@@ -103,10 +104,16 @@ def belt_tension_from_pressure(pressure, radius):
 #:   1.0e6 (5 kHz).
 #: * tension: the Table 1 value 5.90e4 N/m. P1 (21) at 2 bar and R = 0.3 m gives
 #:   6.0e4 N/m (the text's 5.4e4 is an arithmetic slip, see the errata).
-#: * loss factors: 0.15 on bending, shear and tension alike, the "realistic
-#:   loss factors of 0.15 [that] were used in the modelling" (P1 section 6).
+#: * loss factors: 0.15 on bending and shear, the "realistic loss factors of
+#:   0.15 [that] were used in the modelling" (P1 section 6), and 0 on the
+#:   tensions N_x and N_y. Neither paper gives a tension loss factor. The
+#:   tensions are the inflation pressure's membrane stress (N_x = P R, P1 (21);
+#:   N_y = P l_s / (2 theta_0), P2 (2)): the air stores that energy and returns
+#:   it, with a loss far below the rubber's, whose hysteresis acts on the belt's
+#:   own strains, bending and shear. So the rubber's 0.15 goes on B and S only.
 #:   Table 1 lists 0.15 for bending (sidewall) and 0.25 for the belt rubber in
-#:   shear, and no tension loss factor; the book shows the sensitivity.
+#:   shear; the book shows the sensitivity to both and to a lossy tension
+#:   (``replace(TABLE_1, tension_loss_factor=0.15)``, the first edition's preset).
 #: * rotary_inertia: rho I = 1.6e3 kg/m^3 * 1e-6 m^3 = 1.6e-3 kg (Table 1 note).
 #: * radius: 0.3 m. The note calls it "belt diameter", but the text uses it
 #:   as the radius in N_x = P R, and 0.3 m radius with 2 bar gives the table's
@@ -125,12 +132,21 @@ TABLE_1 = Belt(
     radius=0.3,
     bending_loss_factor=0.15,
     shear_loss_factor=0.15,
-    tension_loss_factor=0.15,
+    tension_loss_factor=0.0,
     bending_stiffness_y=3.8,
     shear_stiffness_y=3.0e5,
     tension_y=2.0e4,
     rotary_inertia_y=1.6e3 * 1.0e-6,
 )
+
+
+#: The tyre of P1 section 5's wave-speed measurements: "an empty treaded tyre", "freely
+#: suspended". A tyre off its rim holds no pressure (P2's inflated tyre, by contrast, is
+#: "mounted on a lightweight aluminium hub"), so its belt carries no pressure tension:
+#: N_x = N_y = 0, otherwise TABLE_1. P1 also reads its measured phase speed as half the
+#: group velocity, "as for bending", which is the untensioned belt's relation. The
+#: measurement chapter runs the virtual experiment on the inflated TABLE_1 beside it.
+P1_TEST_TYRE = replace(TABLE_1, tension=0.0, tension_y=0.0)
 
 
 #: P1 Table 1 as printed (SI units), one row per line of the table and of its
@@ -196,14 +212,27 @@ class Sidewall:
         return self.mass_per_area * self.length / 2
 
 
-#: The sidewall of P1 Table 1 at 2 bar: l_s = 0.1 m, b = 0.16 m, B_s = 17 N m (700 Hz),
-#: bending loss factor 0.15; rho_s = 1.6e3 kg/m^3 (the tyre rubber of Table 1).
-#: E_s = 6.7e7 N/m^2 and t_s = 7e-3 m are the values of the caption of P2 Figure 12
-#: (P1 gives none); the text of P2 section 3 also uses E_s = 3e7 N/m^2. No tension
-#: loss factor is given: 0.
+#: E_s = 6.7e7 N/m^2 and t_s = 7e-3 m of the caption of P2 Figure 12 (P1 gives none; the text of
+#: P2 section 3 also uses E_s = 3e7 N/m^2).
+_E_S, _T_S = 6.7e7, 7e-3
+
+#: The sidewall of P1 Table 1 at 2 bar: l_s = 0.1 m, b = 0.16 m, bending loss factor 0.15,
+#: rho_s = 1.6e3 kg/m^3 (the tyre rubber of Table 1), E_s and t_s of P2 Figure 12.
+#:
+#: * bending_stiffness: B_s = E_s t_s^3 / 12 = 1.9 N m, the thin plate of P2's own E_s and
+#:   t_s, not the 17 N m (700 Hz) of P1 Table 1. P2's text says which one it computed with:
+#:   "only at low pressures does the sidewall bending become significant" and "the stiffness
+#:   is proportional to the pressure" (Figure 7) need the arc's bending (25) to be a small
+#:   share of the pressure's (17) at 2 bar, and "roughly in accordance with the cube of
+#:   b / l_s" (Figure 8) is the pressure's law (20), while bending (26) goes as the square;
+#:   with 17 N m the two shares are about equal at 2 bar. At 0 bar only bending holds the
+#:   belt, and P2 calls its 0-bar cut-on (about 60 Hz, Figure 23) "rather low because a
+#:   pinned-pinned sidewall value was assumed": a small B_s. Its regime change (56) at
+#:   1300 Hz is also a thin-plate value (with its E_s = 3e7). The chapters show 17 N m beside it.
+#: * tension_loss_factor: 0, for the reason of TABLE_1's (the pressure's tension).
 SIDEWALL_TABLE_1 = Sidewall(
-    length=0.1, width=0.16, pressure=2 * BAR, bending_stiffness=17.0, modulus=6.7e7, density=1.6e3,
-    thickness=7e-3, bending_loss_factor=0.15,
+    length=0.1, width=0.16, pressure=2 * BAR, bending_stiffness=_E_S * _T_S**3 / 12, modulus=_E_S, density=1.6e3,
+    thickness=_T_S, bending_loss_factor=0.15,
 )
 
 #: The sidewall of P2 Figures 7 and 8 (b = 0.2 m, l_s = 0.08 m, 2 bar), otherwise as SIDEWALL_TABLE_1.
