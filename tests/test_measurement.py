@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from tyrewave import TABLE_1, belt, measurement, widgets
+from tyrewave import P1_TEST_TYRE, TABLE_1, belt, measurement, widgets
 
 
 def test_known_non_dispersive_speed_is_recovered_within_its_uncertainty():
@@ -76,6 +76,18 @@ def test_the_difference_signal_cancels_the_neutral_axis_motion():
     a = measurement.virtual_experiment(TABLE_1, method="longitudinal", common_mode=0.0, noise=0.0, averages=1)
     b = measurement.virtual_experiment(TABLE_1, method="longitudinal", common_mode=5.0, noise=0.0, averages=1)
     assert_allclose(a.phase, b.phase, atol=1e-9)
+
+
+@pytest.mark.parametrize("belt", [TABLE_1, replace(TABLE_1, tension_loss_factor=0.15), P1_TEST_TYRE])
+def test_a_one_per_cent_noise_floor_does_not_bury_the_longitudinal_pairs(belt):
+    """The axis motion is as large as the rotation line by line, so the 1 % floor stays 1 % in every band:
+    the ring's lightly damped lowest resonances must not set the noise in the 300-500 Hz band."""
+    clean = measurement.virtual_experiment(belt, method="longitudinal", noise=0.0)
+    noisy = measurement.virtual_experiment(belt, method="longitudinal", noise=0.01)
+    band = (noisy.f >= 300) & (noisy.f <= 500)
+    assert np.min(noisy.coherence[band]) > 0.99
+    c, sigma = noisy.group_speed((300.0, 500.0))
+    assert abs(c - clean.group_speed((300.0, 500.0))[0]) < sigma
 
 
 def test_point_excitation_adds_the_cross_belt_modes():

@@ -246,8 +246,8 @@ def virtual_experiment(belt, *, method="radial", first=0.3, spacing=0.15, averag
         12, (50)-(53)); or two pairs of longitudinal accelerometers on either
         face at those positions, each pair subtracted, P1 Figure 14, (54). The
         longitudinal channels also carry a longitudinal wave of the neutral axis
-        (speed sqrt(E_x / rho), relative amplitude ``common_mode``), which the
-        differences cancel.
+        (speed sqrt(E_x / rho), amplitude ``common_mode`` times the rotation's
+        at each frequency), which the differences cancel.
     first, spacing : float
         Distance of the first position from the pad and the spacing dx [m];
         P1: 0.3 m and 0.15 m.
@@ -279,7 +279,9 @@ def virtual_experiment(belt, *, method="radial", first=0.3, spacing=0.15, averag
     else:
         beta = rotation_response(w, belt, x, **kw)
         c_l = np.sqrt(3.2e8 / 1.6e3)  # P1 Table 1: E_x and rho, the neutral axis's longitudinal wave
-        scale = common_mode * np.sqrt(np.mean(np.abs(beta) ** 2))
+        # the axis motion as large as the rotation at each line: a level set over the whole span would
+        # be set by the ring's lowest resonances and, through the channels' noise floor, bury the mid band
+        scale = common_mode * np.sqrt(np.mean(np.abs(beta) ** 2, axis=1, keepdims=True))
         axis = scale * np.exp(-1j * w[:, None] * x / c_l)
         # a1, a2 on the two faces at x1; a3, a4 at x2: face accelerations -+ (h/2) beta plus the axis motion
         H = np.stack([axis[:, 0] + beta[:, 0], axis[:, 0] - beta[:, 0],
