@@ -68,3 +68,12 @@ def test_regime_edges_are_values_not_bounds():
     by_id = {c.id: c for c in claims.CLAIMS}
     for i in edges:
         assert (by_id[i].kind, by_id[i].tolerance) == ("about", claims.ABOUT), i
+
+
+def test_every_note_quotes_only_computed_facts():
+    """A note's numbers that depend on the model are facts computed from the package, filled in when rendered."""
+    for v in claims.ledger():
+        assert "{" not in v.note and "}" not in v.note, v.claim.id
+    assert set(claims.FACTS) and all(callable(f) for f in claims.FACTS.values())
+    with pytest.raises(KeyError, match="not registered"):
+        claims._render("{no_such_fact:.2g}")

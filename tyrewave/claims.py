@@ -37,6 +37,7 @@ given for several values ("the cut-ons of m = 2, 4, 6 lie between 300 Hz and
 than half", "slower", "much less", "higher") is checked as an inequality.
 """
 
+import re
 from dataclasses import dataclass, replace
 from functools import lru_cache
 from typing import Callable
@@ -49,9 +50,9 @@ from . import coupled as _coupled
 from . import crossbelt as _crossbelt
 from . import measurement as _measurement
 from . import sidewall as _sidewall
-from .parameters import BAR, P1_TEST_TYRE, SIDEWALL_FIG7, SIDEWALL_TABLE_1, TABLE_1, belt_tension_from_pressure
+from .parameters import B_S_TABLE_1, BAR, P1_TEST_TYRE, SIDEWALL_FIG7, SIDEWALL_TABLE_1, TABLE_1, belt_tension_from_pressure
 
-__all__ = ["Claim", "Verdict", "CLAIMS", "ledger", "markdown_table", "method_table", "SPEED_OF_SOUND_AIR"]
+__all__ = ["Claim", "Verdict", "CLAIMS", "FACTS", "ledger", "markdown_table", "method_table", "SPEED_OF_SOUND_AIR"]
 
 ABOUT = 0.20
 ARITHMETIC = 0.01
@@ -132,7 +133,36 @@ class Claim:
     tolerance: float  #: relative, factor, or degrees, by kind
     model: Callable[[], float]  #: computes the model's value from the package
     how: str  #: how the model value is computed
-    note: str = ""  #: the explanation of a disagreement, or a caveat
+    note: str = ""  #: the explanation of a disagreement, or a caveat; ``{name:fmt}`` quotes a computed fact
+
+
+#: The numbers the notes quote, by name: each computed from the package when a note first needs it
+#: (``{name:.3g}`` in a note), so that a note never states a number the package no longer gives.
+FACTS = {}
+
+
+def _fact(name):
+    """Register a function of no arguments as the fact ``name`` that notes may quote."""
+    def register(func):
+        FACTS[name] = func
+        return func
+    return register
+
+
+class _Facts(dict):
+    def __missing__(self, name):
+        if name not in FACTS:
+            raise KeyError(f"a claim's note quotes the fact {name!r}, which is not registered")
+        value = self[name] = float(FACTS[name]())
+        return value
+
+
+_FACT_VALUES = _Facts()
+
+
+def _render(note):
+    """A note with its quoted facts filled in (exponents written as 2.5e6, not 2.5e+06)."""
+    return re.sub(r"e\+0*(\d)", r"e\1", note.format_map(_FACT_VALUES))
 
 
 @dataclass(frozen=True)
@@ -143,6 +173,7 @@ class Verdict:
     model_value: float
     agrees: bool
     deviation: str  #: the measure compared with the tolerance, in words
+    note: str = ""  #: the claim's note with its facts filled in
 
     def as_dict(self):
         c = self.claim
@@ -151,7 +182,7 @@ class Verdict:
             "paper_value": c.paper_value, "unit": c.unit, "model_value": self.model_value,
             "kind": c.kind, "tolerance": c.tolerance, "how": c.how,
             "verdict": "agrees" if self.agrees else "disagrees", "deviation": self.deviation,
-            "note": c.note,
+            "note": self.note,
         }
 
 
@@ -304,9 +335,12 @@ CLAIMS = (
         0.0, "deg", "angle", PURELY_REAL,
         lambda: _phase_deg(_centre(10, 100)),
         "arg Y_input at 32 Hz",
-        "The loss factor 0.15 on the tension alone gives -4.3 deg (a damped string); bending, "
-        "whose crossover is at 227 Hz, adds the rest. With tension_loss_factor = 0 the phase is "
-        "smaller; the chapter shows it.",
+        "With the preset's lossless tension the phase is bending's, whose "
+                               "crossover is at 227 Hz. With the loss factor 0.15 on the tension "
+                               "too (P1's Appendix writes N_x (1 + i eta_3)) a damped string "
+                               "alone would have {string_phase:.1f} deg and the whole "
+                               "{phase_lossy_tension:.1f} deg, outside the tolerance; the chapter "
+                               "shows both.",
     ),
     Claim(
         "P1-3-equal-parts", "mobility", "P1 section 3, Figure 8, eq. (36)",
@@ -314,9 +348,9 @@ CLAIMS = (
         -45.0, "deg", "angle", EQUAL_PARTS,
         lambda: _phase_deg(_centre(100, 2000)),
         "arg Y_input at 447 Hz",
-        "The tension-bending (227 Hz) and bending-shear (1.15 kHz) crossovers are only a factor "
-        "5 apart, so no frequency is bending-controlled alone: the phase reaches about -27 deg, "
-        "not the -45 deg of (36).",
+        "The tension-bending (227 Hz) and bending-shear (1.15 kHz) crossovers "
+                            "are only a factor 5 apart, so no frequency is bending-controlled "
+                            "alone: the phase stays well short of the -45 deg of (36).",
     ),
     Claim(
         "P1-3-real-above-2000", "mobility", "P1 section 3, Figure 8",
@@ -494,10 +528,12 @@ CLAIMS = CLAIMS + (
         2.0, "-", "about", ABOUT,
         lambda: abs(_modal(_centre(300, 10000), 2, 1.0) / _modal(_centre(300, 10000), 0, 1.0)),
         "|b w_dot_2(1 m)/F_0| / |b w_dot_0(1 m)/F_0| at 1.7 kHz",
-        "At the input the factor 2 of (49) holds (1.87). A metre away it does not: the m = 2 wave has a "
-        "larger wavenumber and, with the same loss factors, decays faster (exp of (Im k_2 - Im k_0) x 1 m = 0.63 "
-        "at 1.7 kHz), and the root-2 waves interfere differently; the ratio wanders between 0.7 and 1.5 "
-        "from 500 Hz to 5 kHz.",
+        "At the input the factor 2 of (49) holds ({twice_input:.2f}). A "
+                                  "metre away it does not: the m = 2 wave has a larger wavenumber "
+                                  "and, with the same loss factors, decays faster (exp of (Im k_2 "
+                                  "- Im k_0) x 1 m = {twice_decay:.2f} at 1.7 kHz), and the "
+                                  "root-2 waves interfere differently; the ratio wanders between "
+                                  "{twice_min:.2f} and {twice_max:.2f} from 500 Hz to 5 kHz.",
     ),
     Claim(
         "P1-4-hump-3k", "crossbelt", "P1 section 4, Figure 11",
@@ -538,9 +574,11 @@ CLAIMS = CLAIMS + (
         74.0, "m/s", "about", ABOUT,
         lambda: float(_belt.phase_speed(_hz(_centre(400, 700)), P1_TEST_TYRE)[0]),
         "model phase speed of root 1 at 529 Hz",
-        "The paper halves the group velocity, c_p = c_g / 2, which holds for a pure bending wave. At 530 Hz "
-        "the model belt is also tensioned and shear-flexible: c_g / c_p is 1.4, not 2, and the phase speed "
-        "is 95 m/s.",
+        "The paper halves the group velocity, c_p = c_g / 2, which holds for "
+                             "a pure bending wave. The test tyre's belt is untensioned "
+                             "(parameters.P1_TEST_TYRE) but shear-flexible: at 530 Hz its c_g / "
+                             "c_p is {cg_cp_530:.2f}, not 2. The inflated belt of Table 1 would "
+                             "have a phase speed of {cp_530_inflated:.0f} m/s there.",
     ),
     Claim(
         "P1-5-longitudinal-group", "measurement", "P1 section 5, Figure 15, eqs. (53)-(54)",
@@ -555,8 +593,10 @@ CLAIMS = CLAIMS + (
         70.0, "m/s", "about", ABOUT,
         lambda: float(_belt.phase_speed(_hz(_centre(300, 500)), P1_TEST_TYRE)[0]),
         "model phase speed of root 1 at 387 Hz",
-        "As for the radial method: the factor 2 between group and phase speed is that of pure bending; "
-        "the model's phase speed at 390 Hz is 87 m/s.",
+        "As for the radial method: the factor 2 between group and "
+                                   "phase speed is that of pure bending; the test tyre's is "
+                                   "{cg_cp_387:.2f} at 390 Hz. The inflated belt of Table 1 would "
+                                   "have {cp_387_inflated:.0f} m/s.",
     ),
     Claim(
         "P1-5-longitudinal-rotational", "measurement", "P1 section 5, Figure 15",
@@ -564,9 +604,13 @@ CLAIMS = CLAIMS + (
         140.0, "m/s", "about", ABOUT,
         lambda: _virtual("longitudinal", (500.0, 3000.0)),
         "virtual longitudinal experiment, phase slope fitted over 500 Hz - 3 kHz",
-        "The number agrees, the wave type does not: in the model the rotational wave cuts on only at "
-        "2.18 kHz; between 500 Hz and 2 kHz the longitudinal pairs see the rotation of root 1 (bending "
-        "giving way to shear), whose group speed is 150-160 m/s.",
+        "The number agrees, the wave type does not: in the model "
+                                        "the rotational wave cuts on only at "
+                                        "{rotational_cut_on:.0f} Hz; between 500 Hz and 2 kHz the "
+                                        "longitudinal pairs see the rotation of root 1 (bending "
+                                        "giving way to shear), whose group speed is "
+                                        "{cg_test_min:.0f}-{cg_test_max:.0f} m/s on the test "
+                                        "tyre.",
     ),
     Claim(
         "P1-6-speeds-70", "measurement", "P1 section 6",
@@ -588,6 +632,13 @@ CLAIMS = CLAIMS + (
         500.0, "Hz", "at_most", 0.0,
         lambda: _measurement.ring_ripple_frequency(TABLE_1, 0.0, tol=NO_RESONANCE),
         "lowest frequency above which the ring's input mobility stays within 10 % of the infinite belt's",
+                                   "With the preset's lossless tension the tension waves keep the "
+                                   "ring's resonances alive to higher frequency. With the loss "
+                                   "factor 0.15 on the tension as well, which is how P1 reads "
+                                   "'loss factors of 0.15' (its Appendix gives N_x (1 + i "
+                                   "eta_3)), they cease at {ripple_lossy_tension:.0f} Hz and the "
+                                   "statement holds. The preset takes the pressure's tension as "
+                                   "lossless (parameters.TABLE_1 says why).",
     ),
 )
 
@@ -607,9 +658,10 @@ def _exponent(make, values):
 _PAPER_SIDEWALLS = (SIDEWALL_TABLE_1,) + tuple(replace(SIDEWALL_FIG7, width=b) for b in (0.1, 0.15, 0.2))
 
 _THIN_PLATE_NOTE = (
-    "The preset takes B_s = 17 N m from P1 Table 1 (the only value given), which makes the arc's bending "
-    "stiffness about as large as the pressure's at 2 bar. The thin-plate value E_s t_s^3 / 12 = 1.9 N m of P2's "
-    "own E_s and t_s (Figure 12) makes it a tenth; the chapter shows that the statement holds with it."
+    "The preset takes B_s = E_s t_s^3 / 12 = {Bs:.2g} N m, the thin plate of P2's own E_s and t_s (Figure 12; "
+    "parameters.SIDEWALL_TABLE_1 says why). With P1 Table 1's {Bs_table:.0f} N m the arc's bending would be "
+    "{share_table:.0%} of the static stiffness at 2 bar, and the stiffness would rise with the pressure only as "
+    "P^{pressure_exponent_table:.2f}."
 )
 
 CLAIMS = CLAIMS + (
@@ -695,9 +747,11 @@ CLAIMS = CLAIMS + (
         3.0, "-", "about", ABOUT,
         lambda: _exponent(lambda b: replace(SIDEWALL_FIG7, width=b), (0.14, 0.16)),
         "d ln K_s(0) / d ln b at b = 0.15 m, l_s = 0.08 m, 2 bar",
-        "Even the pressure's share alone rises only as (b/l_s)^2.2 here, and with the thin-plate B_s = 1.9 N m "
-        "the whole as (b/l_s)^2.1: the cube law (20) is the small-angle limit, and theta_0 = 27 degrees at "
-        "b = 0.15 m. The preset's B_s = 17 N m lowers the exponent further, to 1.8.",
+        "Even the pressure's share alone rises only as "
+                            "(b/l_s)^{cube_pressure:.1f} here: the cube law (20) is the "
+                            "small-angle limit, and theta_0 = {theta_fig8:.0f} degrees at b = "
+                            "0.15 m. P1 Table 1's B_s = {Bs_table:.0f} N m lowers the exponent "
+                            "further, to {cube_table:.1f}.",
     ),
     Claim(
         "P2-2-typical-angle-45", "sidewall", "P2 section 2, after eq. (8)",
@@ -756,9 +810,12 @@ CLAIMS = CLAIMS + (
             SIDEWALL_TABLE_1, modulus=_E_150,
             bending_stiffness=_E_150 * SIDEWALL_TABLE_1.thickness**3 / 12))),
         "(56) with B_s = E_s t_s^3 / 12 = 0.86 N m (E_s = 3e7, t_s = 7 mm), N_y = P l_s / (2 theta_0)",
-        "The paper does not say which B_s it took; with the thin-plate value of its E_s and t_s the change is at "
-        "960 Hz, and 1300 Hz needs B_s mu_s = 5.2 N kg/m^3 (B_s = 0.46 N m at t_s = 7 mm). With P1's B_s = 17 N m "
-        "it is at 215 Hz, where bending would not be negligible at all.",
+        "The paper does not say which B_s it took; with the thin-plate value "
+                            "of its E_s and t_s the change is below 1300 Hz, which needs B_s "
+                            "= {Bs_for_1300:.2g} N m at the preset's mu_s. With the preset's own "
+                            "thin plate (E_s = 6.7e7) it is at {regime_preset:.0f} Hz, and with "
+                            "P1's B_s = {Bs_table:.0f} N m at {regime_table:.0f} Hz, where "
+                            "bending would not be negligible at all.",
     ),
     Claim(
         "P2-3-tension-speed-50", "sidewall_dynamic", "P2 section 3, after eq. (59)",
@@ -843,9 +900,9 @@ def _geomean(values):
     return float(np.exp(np.mean(np.log(np.abs(values)))))
 
 
-def _cut_on_change(m):
+def _cut_on_change(m, sidewall=SIDEWALL_TABLE_1):
     """Relative change of the cut-on of mode m that the sidewall makes, against P1's belt alone."""
-    with_sidewall = _coupled.cut_on_frequency(TABLE_1, SIDEWALL_TABLE_1, m)
+    with_sidewall = _coupled.cut_on_frequency(TABLE_1, sidewall, m)
     return abs(with_sidewall / _crossbelt.cut_on_frequency(TABLE_1, m) - 1)
 
 
@@ -889,9 +946,11 @@ _ABSORBER_NOTE = (
 )
 
 _STIFF_SIDEWALL_NOTE = (
-    "The model's sidewall is stiffer than P2's: K_s(0) = 4.1e6 N/m^2 per sidewall at 2 bar, of which the "
-    "pressure gives 2.3e6 (17) and the preset's B_s = 17 N m 1.9e6 (25). P2's own estimate under a pad is "
-    "1.5e6 N/m^2, and its 130 Hz needs 2 K_s = 1.7e6 N/m^2 on the belt's 2.56 kg/m."
+    "The model's sidewall is stiffer than P2's: K_s(0) = {Ks0:.2g} N/m^2 per sidewall at 2 bar, of which "
+    "the pressure gives {Ks0_pressure:.2g} (17) and the preset's thin-plate B_s = {Bs:.2g} N m "
+    "{Ks0_bending:.2g} (25). P2's own estimate under a pad is 1.5e6 N/m^2, and its 130 Hz needs 2 K_s = "
+    "{Ks_130:.2g} N/m^2 on the belt's {belt_line_mass:.3g} kg/m. With P1 Table 1's B_s = {Bs_table:.0f} N "
+    "m, K_s(0) = {Ks0_table:.2g} N/m^2."
 )
 
 CLAIMS = CLAIMS + (
@@ -909,9 +968,12 @@ CLAIMS = CLAIMS + (
         150.0, "Hz", "about", ABOUT,
         lambda: _coupled.belt_sidewall_resonance(TABLE_1, SIDEWALL_TABLE_1),
         "first lossless m = 0 cut-on from the roots, K_s(omega) after (27) with each arc's kinetic-energy mass",
-        "The sidewalls' dynamic mass (1.36 kg/m each, from the arc's kinetic energy, beside the belt's 2.56) brings "
-        "(64)'s 286 Hz down to 199 Hz; with (27)'s printed mass, which counts both arcs in each sidewall (see the "
-        "errata), it would be 126 Hz. The stiffness is still that of the note on (64).",
+        "The sidewalls' dynamic mass ({m_dyn:.3g} kg/m each, from the arc's "
+                           "kinetic energy, beside the belt's {belt_line_mass:.3g}) brings (64)'s "
+                           "{f64:.0f} Hz down to {f_cut0:.0f} Hz; with (27)'s printed mass, which "
+                           "counts both arcs in each sidewall (see the errata), it would be "
+                           "{f_cut0_paper_mass:.0f} Hz. With P1 Table 1's B_s = {Bs_table:.0f} N "
+                           "m it is {f_cut0_table:.0f} Hz.",
     ),
     Claim(
         "P2-4-cut-on-m2-lowest", "coupled", "P2 section 4, Figure 18",
@@ -920,8 +982,12 @@ CLAIMS = CLAIMS + (
         300.0, "Hz", "about", ABOUT,
         lambda: float(_coupled.cut_on_frequency(TABLE_1, SIDEWALL_TABLE_1, 2)),
         "first lossless m = 2 cut-on with K_s at k_x = 0; the range of three cut-ons read as its ends",
-        "As without a sidewall (P1 Figure 10): m = 2 cuts on at 233 Hz with the preset's N_y = 2e4 N/m; 300 Hz "
-        "needs N_y = 3.7e4 N/m (see the cross-belt chapter).",
+        "Without a sidewall m = 2 cuts on at {m2_free:.0f} Hz with the "
+                                 "preset's N_y = 2e4 N/m (P1 Figure 10); 300 Hz needs N_y = 3.7e4 "
+                                 "N/m (see the cross-belt chapter). The thin-plate sidewall is "
+                                 "past its own resonance there, a mass on the belt's edges, and "
+                                 "lowers it a little; P1 Table 1's B_s = {Bs_table:.0f} N m would "
+                                 "raise it to {m2_table:.0f} Hz.",
     ),
     Claim(
         "P2-4-cut-on-m6-highest", "coupled", "P2 section 4, Figure 18",
@@ -930,10 +996,16 @@ CLAIMS = CLAIMS + (
         1600.0, "Hz", "about", ABOUT,
         lambda: float(_coupled.cut_on_frequency(TABLE_1, SIDEWALL_TABLE_1, 6)),
         "first lossless m = 6 cut-on with K_s at k_x = 0; the range of three cut-ons read as its ends",
-        "The model's m = 6 cuts on at 724 Hz (794 Hz without the sidewall), less than half of P2's upper end. Read "
-        "as 'each cut-on lies in 300 Hz - 1.6 kHz' the statement would accept any m = 6 cut-on in a factor 5 band. "
-        "The cross-belt parameters are the preset's choices (B_y of Table 1, N_y = N_s, S_y = S_x; see the "
-        "cross-belt chapter).",
+        "Without the sidewall m = 6 cuts on at {m6_free:.0f} Hz, half "
+                                  "of P2's upper end. Above the ring frequency "
+                                  "({ring_frequency:.0f} Hz) the straightened sidewall at k_x = 0 "
+                                  "has resonances across its length (its tension wave crosses at "
+                                  "{c_T:.0f} m/s), between which its stiffness takes every value, "
+                                  "and the lossless constant term of each mode has a root beside "
+                                  "each: the first m = 6 root falls at one of them. With P1 Table "
+                                  "1's B_s = {Bs_table:.0f} N m it is at {m6_table:.0f} Hz. Read "
+                                  "as 'each cut-on lies in 300 Hz - 1.6 kHz' the statement would "
+                                  "accept any m = 6 cut-on in a factor 5 band.",
     ),
     Claim(
         "P2-4-cut-on-unchanged", "coupled", "P2 section 4, Figure 18 against P1 Figure 10",
@@ -941,6 +1013,11 @@ CLAIMS = CLAIMS + (
         ABOUT, "-", "at_most", 0.0,
         lambda: max(_cut_on_change(m) for m in (2, 4, 6)),
         "largest |f_cut-on with sidewall / without - 1| over m = 2, 4, 6; 'almost unchanged' as within 20 %",
+                                 "The m = 2 cut-on moves little; the m = 4 and 6 ones fall on the "
+                                 "straightened sidewall's resonances above the ring frequency "
+                                 "(note on P2-4-cut-on-m6-highest), which move them far. With P1 "
+                                 "Table 1's B_s = {Bs_table:.0f} N m the largest change is "
+                                 "{unchanged_table:.0%}.",
     ),
     Claim(
         "P2-4-rotational-3-5k", "coupled", "P2 section 4, Figure 18",
@@ -1020,8 +1097,7 @@ CLAIMS = CLAIMS + (
         3.16e5, "N/m", "order_of", ORDER_OF,
         lambda: _coupled.local_stiffness(TABLE_1, SIDEWALL_TABLE_1)["sidewalls"],
         "2 b_p Re K_s(0), b_p = 0.15 m, (27) at 2 bar ('reasonable' as within a factor 2)",
-        _STIFF_SIDEWALL_NOTE + " The belt spreads the load beyond the pad: its own static line stiffness times b "
-        "is 9.2e5 N/m.",
+        _STIFF_SIDEWALL_NOTE + " The belt spreads the load beyond the pad: its own static line stiffness times b is {local_belt:.2g} N/m. With P1 Table 1's B_s the sidewalls alone give {local_table:.2g} N/m.",
     ),
     Claim(
         "P2-5-damped-by-500", "tyre_test", "P2 section 5.1",
@@ -1037,6 +1113,11 @@ CLAIMS = CLAIMS + (
         (15.0, 30.0), "Hz", "within", 0.0,
         lambda: _coupled.wheel_hop_frequency(_at(0.0)[1]),
         "2 b_p Re K_s(0) = omega^2 M, M = 30 kg, b_p = 0.15 m, 0 bar",
+                               "At 0 bar only the arcs' bending holds the hub, and the preset's "
+                               "thin-plate B_s = {Bs:.2g} N m is soft: the hop falls below P2's "
+                               "band. P1 Table 1's B_s = {Bs_table:.0f} N m gives "
+                               "{wheel_hop_0bar_table:.0f} Hz. The measured tyre's sidewall holds "
+                               "more at 0 bar than a pinned arc (see P2-5-cut-on-0bar-measured).",
     ),
     Claim(
         "P2-5-wheel-hop-2bar", "tyre_test", "P2 section 5.2, Figure 24",
@@ -1052,7 +1133,12 @@ CLAIMS = CLAIMS + (
         80.0, "Hz", "about", ABOUT,
         lambda: _coupled.belt_sidewall_resonance(*_at(0.0)),
         "first lossless m = 0 cut-on, 0 bar (belt and sidewall tension zero, bending only)",
-        "At 0 bar only the sidewall's bending holds the belt: B_s = 17 N m on the pinned arc gives 1.9e6 N/m^2.",
+        "At 0 bar only the sidewall's bending holds the belt: the "
+                                     "preset's thin-plate B_s = {Bs:.2g} N m on the pinned arc "
+                                     "gives {Ks0_bending:.2g} N/m^2, too soft; P1 Table 1's "
+                                     "{Bs_table:.0f} N m gives {f0bar_table:.0f} Hz. The measured "
+                                     "tyre's sidewall holds more at 0 bar than a pinned arc: P2 "
+                                     "says the same of its own 60 Hz.",
     ),
     Claim(
         "P2-5-cut-on-3bar-measured", "tyre_test", "P2 section 5.2, Figure 22",
@@ -1068,8 +1154,11 @@ CLAIMS = CLAIMS + (
         60.0, "Hz", "about", ABOUT,
         lambda: _coupled.belt_sidewall_resonance(*_at(0.0)),
         "first lossless m = 0 cut-on, 0 bar",
-        "P2 calls its own 0 bar value 'rather low because a pinned-pinned sidewall value was assumed'; the "
-        "preset's B_s = 17 N m with the same pinned arc (25) gives twice its frequency.",
+        "P2 calls its own 0 bar value 'rather low because a "
+                                   "pinned-pinned sidewall value was assumed'. The preset's "
+                                   "thin-plate B_s on the same pinned arc (25) gives less still, "
+                                   "as P2's statement expects of a thin-plate value; P1 Table 1's "
+                                   "B_s = {Bs_table:.0f} N m gives {f0bar_table:.0f} Hz.",
     ),
     Claim(
         "P2-5-cut-on-3bar-theory", "tyre_test", "P2 section 5.2, Figure 23",
@@ -1124,9 +1213,11 @@ CLAIMS = CLAIMS + (
         "The tension wave in the sidewall is dominant, at least until 1 kHz when bending becomes a major factor.",
         1000.0, "Hz", "about", ABOUT,
         lambda: float(_sidewall.regime_frequency(SIDEWALL_TABLE_1)),
-        "(56) at 2 bar with the preset's B_s = 17 N m",
-        "With B_s = 17 N m bending takes over at 215 Hz; 1 kHz needs B_s = 0.8 N m, near the thin-plate "
-        "E_s t_s^3 / 12 = 1.9 N m (which gives 650 Hz).",
+        "(56) at 2 bar with the preset's B_s = E_s t_s^3 / 12",
+        "With the preset's thin-plate B_s = {Bs:.2g} N m bending takes "
+                                 "over at {regime_preset:.0f} Hz; 1 kHz needs B_s = "
+                                 "{Bs_for_1k:.2g} N m. P1 Table 1's {Bs_table:.0f} N m would put "
+                                 "it at {regime_table:.0f} Hz.",
     ),
     Claim(
         "P2-6-resonance-100", "coupled", "P2 section 6",
@@ -1157,6 +1248,106 @@ def _figure_ratio():
     return np.abs(longitudinal) / np.abs(tension)
 
 
+# -- the facts the notes quote (see FACTS) ------------------------------------------------------------
+
+def _table_bs(s):
+    """The sidewall with P1 Table 1's B_s = 17 N m in place of the presets' thin plate."""
+    return replace(s, bending_stiffness=B_S_TABLE_1)
+
+
+def _theta0(s=SIDEWALL_TABLE_1):
+    return _sidewall.equilibrium_angle(s)
+
+
+def _closed_cut_on(s, mass):
+    """(64) with a sidewall mass per length: omega^2 = 2 K_s(0) / (b mu_x + 2 m) [Hz]."""
+    K0 = float(np.real(_sidewall.dynamic_stiffness(0.0, s)))
+    return float(np.sqrt(2 * K0 / (TABLE_1.width * TABLE_1.mass_per_area + 2 * mass)) / (2 * np.pi))
+
+
+def _regime_bs(f, s=SIDEWALL_TABLE_1):
+    """The B_s that puts the tension-bending change (56) at f [N m]: B = N_y^2 / (omega^2 mu_s)."""
+    return float(_sidewall.sidewall_tension(_theta0(s), s) ** 2 / (_hz(f) ** 2 * s.mass_per_area))
+
+
+def _root1_ratio(f, belt):
+    """Group over phase speed of root 1 at f [-]."""
+    w = _hz(f)
+    return float(_belt.group_speed(w, belt)[0] / _belt.phase_speed(w, belt)[0])
+
+
+_FACT_FUNCTIONS = {
+    "Bs": lambda: SIDEWALL_TABLE_1.bending_stiffness,
+    "Bs_table": lambda: B_S_TABLE_1,
+    "Ks0": lambda: _sidewall_static(SIDEWALL_TABLE_1),
+    "Ks0_pressure": lambda: float(_sidewall.tension_stiffness(_theta0(), SIDEWALL_TABLE_1).real),
+    "Ks0_bending": lambda: float(_sidewall.arc_bending_stiffness(_theta0(), SIDEWALL_TABLE_1).real),
+    "Ks0_table": lambda: _sidewall_static(_table_bs(SIDEWALL_TABLE_1)),
+    "belt_line_mass": lambda: TABLE_1.width * TABLE_1.mass_per_area,
+    "Ks_130": lambda: _hz(130.0) ** 2 * TABLE_1.width * TABLE_1.mass_per_area,
+    "m_dyn": lambda: float(_sidewall.dynamic_mass(_theta0(), SIDEWALL_TABLE_1)),
+    "f64": lambda: _coupled.winkler_resonance(TABLE_1, SIDEWALL_TABLE_1),
+    "f_cut0": lambda: _coupled.belt_sidewall_resonance(TABLE_1, SIDEWALL_TABLE_1),
+    "f_cut0_paper_mass": lambda: _closed_cut_on(
+        SIDEWALL_TABLE_1, float(_sidewall.dynamic_mass(_theta0(), SIDEWALL_TABLE_1, form="paper"))),
+    "f_cut0_table": lambda: _coupled.belt_sidewall_resonance(TABLE_1, _table_bs(SIDEWALL_TABLE_1)),
+    "f0bar_table": lambda: _coupled.belt_sidewall_resonance(
+        *_coupled.at_pressure(TABLE_1, _table_bs(SIDEWALL_TABLE_1), 0.0)),
+    "f3bar_table": lambda: _coupled.belt_sidewall_resonance(
+        *_coupled.at_pressure(TABLE_1, _table_bs(SIDEWALL_TABLE_1), 3.0 * BAR)),
+    "share_table": lambda: float(_sidewall.arc_bending_stiffness(_theta0(SIDEWALL_FIG7), _table_bs(SIDEWALL_FIG7)).real
+                                 / _sidewall_static(_table_bs(SIDEWALL_FIG7))),
+    "pressure_exponent_table": lambda: _exponent(lambda p: replace(_table_bs(SIDEWALL_FIG7), pressure=p),
+                                                 (1.9 * BAR, 2.1 * BAR)),
+    "cube_pressure": lambda: float(np.log(
+        _sidewall.tension_stiffness(_theta0(replace(SIDEWALL_FIG7, width=0.16)), replace(SIDEWALL_FIG7, width=0.16)).real
+        / _sidewall.tension_stiffness(_theta0(replace(SIDEWALL_FIG7, width=0.14)), replace(SIDEWALL_FIG7, width=0.14)).real)
+        / np.log(0.16 / 0.14)),
+    "cube_table": lambda: _exponent(lambda b: replace(_table_bs(SIDEWALL_FIG7), width=b), (0.14, 0.16)),
+    "theta_fig8": lambda: float(np.degrees(_theta0(replace(SIDEWALL_FIG7, width=0.15)))),
+    "regime_preset": lambda: float(_sidewall.regime_frequency(SIDEWALL_TABLE_1)),
+    "regime_table": lambda: float(_sidewall.regime_frequency(_table_bs(SIDEWALL_TABLE_1))),
+    "Bs_for_1k": lambda: _regime_bs(1000.0),
+    "Bs_for_1300": lambda: _regime_bs(1300.0),
+    "phase_lossy_tension": lambda: _phase_deg(_centre(10, 100), replace(TABLE_1, tension_loss_factor=0.15)),
+    "string_phase": lambda: float(-0.5 * np.degrees(np.arctan(0.15))),
+    "ripple_lossy_tension": lambda: _measurement.ring_ripple_frequency(
+        replace(TABLE_1, tension_loss_factor=0.15), 0.0, tol=NO_RESONANCE),
+    "cg_cp_530": lambda: _root1_ratio(_centre(400, 700), P1_TEST_TYRE),
+    "cp_530_inflated": lambda: float(_belt.phase_speed(_hz(_centre(400, 700)), TABLE_1)[0]),
+    "cg_cp_387": lambda: _root1_ratio(_centre(300, 500), P1_TEST_TYRE),
+    "cp_387_inflated": lambda: float(_belt.phase_speed(_hz(_centre(300, 500)), TABLE_1)[0]),
+    "cg_test_min": lambda: float(np.min(_belt.group_speed(_hz(np.geomspace(500.0, 2000.0, 50)), P1_TEST_TYRE)[:, 0])),
+    "cg_test_max": lambda: float(np.max(_belt.group_speed(_hz(np.geomspace(500.0, 2000.0, 50)), P1_TEST_TYRE)[:, 0])),
+    "rotational_cut_on": lambda: float(_belt.rotational_cut_on(TABLE_1)),
+    "twice_input": lambda: abs(_modal(_centre(300, 10000), 2) / _modal(_centre(300, 10000), 0)),
+    "twice_decay": lambda: float(np.exp(np.diff(_crossbelt_decay(_centre(300, 10000)))[0])),
+    "twice_min": lambda: min(_twice_ratio_sweep()),
+    "twice_max": lambda: max(_twice_ratio_sweep()),
+    "m2_free": lambda: float(_crossbelt.cut_on_frequency(TABLE_1, 2)),
+    "m6_free": lambda: float(_crossbelt.cut_on_frequency(TABLE_1, 6)),
+    "m2_table": lambda: float(_coupled.cut_on_frequency(TABLE_1, _table_bs(SIDEWALL_TABLE_1), 2)),
+    "m6_table": lambda: float(_coupled.cut_on_frequency(TABLE_1, _table_bs(SIDEWALL_TABLE_1), 6)),
+    "unchanged_table": lambda: max(_cut_on_change(m, _table_bs(SIDEWALL_TABLE_1)) for m in (2, 4, 6)),
+    "ring_frequency": lambda: float(_sidewall.ring_frequency(SIDEWALL_TABLE_1)),
+    "c_T": lambda: float(np.sqrt(_sidewall.sidewall_tension(_theta0(), SIDEWALL_TABLE_1) / SIDEWALL_TABLE_1.mass_per_area)),
+    "local_belt": lambda: _coupled.local_stiffness(TABLE_1, SIDEWALL_TABLE_1)["belt"],
+    "wheel_hop_0bar_table": lambda: _coupled.wheel_hop_frequency(replace(_table_bs(SIDEWALL_TABLE_1), pressure=0.0)),
+    "local_table": lambda: _coupled.local_stiffness(TABLE_1, _table_bs(SIDEWALL_TABLE_1))["sidewalls"],
+}
+FACTS.update(_FACT_FUNCTIONS)
+
+
+def _crossbelt_decay(f):
+    """Im k_1 of m = 0 and m = 2 at f, times 1 m [-] (the decay exponents of the two waves)."""
+    return [float(_belt.wavenumbers(_hz(f), TABLE_1, m=m)[0].imag) for m in (0, 2)]
+
+
+def _twice_ratio_sweep():
+    f = np.geomspace(500.0, 5000.0, 40)
+    return [abs(_modal(fi, 2, 1.0) / _modal(fi, 0, 1.0)) for fi in f]
+
+
 @lru_cache(maxsize=None)
 def _model_value(claim):
     """The model's value of a claim, computed once per process (the claims are frozen and deterministic)."""
@@ -1175,7 +1366,7 @@ def ledger(chapter=None):
         if chapter is None or c.chapter == chapter:
             v = _model_value(c)
             ok, dev = _judge(c, v)
-            out.append(Verdict(c, v, bool(ok), dev))
+            out.append(Verdict(c, v, bool(ok), dev, _render(c.note)))
     return out
 
 
@@ -1194,8 +1385,8 @@ def markdown_table(verdicts):
         unit = "" if c.unit == "-" else f" {c.unit}"
         mark = "agrees" if v.agrees else "**disagrees**"
         ref = ""
-        if c.note:
-            notes.append(f"{len(notes) + 1}. {c.where}: {c.note}")
+        if v.note:
+            notes.append(f"{len(notes) + 1}. {c.where}: {v.note}")
             ref = f" (note {len(notes)})"
         rows.append(
             f"| {c.where} | {c.statement} | {_fmt(c.paper_value)}{unit} | {_fmt(v.model_value)}{unit} "

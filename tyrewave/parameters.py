@@ -15,6 +15,9 @@ __all__ = ["Belt", "Sidewall", "TABLE_1", "P1_TEST_TYRE", "SIDEWALL_TABLE_1", "S
 #: One bar [Pa].
 BAR = 1.0e5
 
+#: B_s of P1 Table 1 (sidewall, 700 Hz) [N m]: the alternative to the presets' thin plate, shown beside it.
+B_S_TABLE_1 = 17.0
+
 
 def _check(name, value, *, low=0.0, low_open=True, allow_inf=False):
     """Raise ``ValueError`` unless ``value`` is a real number in the range."""
@@ -158,7 +161,7 @@ TABLE_1_ROWS = (
     ("Young's modulus", "E_y", "Belt, y", "Static", 7.50e8, "N/m^2", None),
     ("Bending stiffness/m", "B_x", "Belt, x", "Static", 106.9, "N m", "bending_stiffness"),
     ("Bending stiffness/m", "B_y", "Belt, y", "Static", 3.8, "N m", "bending_stiffness_y"),
-    ("Bending stiffness/m", "B_s", "Sidewall", "700 Hz", 17.0, "N m", None),
+    ("Bending stiffness/m", "B_s", "Sidewall", "700 Hz", B_S_TABLE_1, "N m", None),
     ("Tension/m", "N_x", "Belt, x", "Static", 5.90e4, "N/m", "tension"),
     ("Tension/m", "N_s", "Sidewall", "Static", 2.00e4, "N/m", "tension_y"),
     ("Shear stiffness/m", "S_x", "Belt, x", "100 Hz", 6.0e5, "N/m", None),
