@@ -106,6 +106,78 @@ def test_the_fixed_point_is_self_consistent(m):
     assert np.any(~below_cut_on)
 
 
+def _random_tyre(rng):
+    """A physical tyre: belt moduli over a decade, sidewall sizes and stiffnesses +-0.3 decade, 0.3-3.5 bar, losses 0-0.4."""
+    d = lambda half: 10 ** rng.uniform(-half, half)
+    width = S.width * d(0.3)
+    b = replace(TABLE_1, bending_stiffness=TABLE_1.bending_stiffness * d(0.5),
+                shear_stiffness=TABLE_1.shear_stiffness * d(0.5), tension=TABLE_1.tension * d(0.5), width=width,
+                bending_loss_factor=rng.uniform(0, 0.4), shear_loss_factor=rng.uniform(0, 0.4),
+                tension_loss_factor=rng.uniform(0, 0.4))
+    s = replace(S, length=S.length * d(0.3), width=width, thickness=S.thickness * d(0.3),
+                bending_stiffness=S.bending_stiffness * d(0.3), modulus=S.modulus * d(0.3),
+                pressure=rng.uniform(0.3, 3.5) * BAR, bending_loss_factor=rng.uniform(0, 0.4),
+                tension_loss_factor=rng.uniform(0, 0.4))
+    return b, s, int(rng.choice([0, 2, 4]))
+
+
+def test_every_tyre_has_a_self_consistent_passive_fixed_point():
+    """1000 random tyres from the ring frequency to 5 kHz: K_s finite, passive, self-consistent; Re Y >= 0.
+
+    Self-consistent: the residual ``|G(q) - q|`` of the k_x = q solved for, G(q) = |Re k| of one of
+    the belt's two waves on K_s(q) (q = 0 below a mode's cut-on). The residual is taken in q: K_s of
+    a lightly damped sidewall is steep in q near its resonances. With the secant method alone 6 of
+    these sets (m = 2, 4) did not converge.
+    """
+    rng = np.random.default_rng(4)
+    for _ in range(1000):
+        b, s, m = _random_tyre(rng)
+        f_ring = sw.ring_frequency(s)
+        w = 2 * np.pi * np.geomspace(f_ring, max(5000.0, 1.5 * f_ring), 60)
+        Ks, q = coupled._above(w, b, s, m, coupled.Options())
+        G = np.abs(belt.wavenumbers(w, b, m=m, sidewall_stiffness=Ks).real)
+        free = belt.wavenumbers(w, b, m=m)[:, 0]
+        residual = np.where(np.abs(free.imag) > np.abs(free.real), q, np.min(np.abs(G - q[:, None]), axis=-1))
+        Y = coupled.input_mobility(w, b, s, m=m, model="above")
+        assert np.all(np.isfinite(Ks)) and np.all(Ks.imag >= 0), (b, s, m)
+        assert np.all(residual <= 1e-9 * np.maximum(np.abs(free), q)), (b, s, m)
+        assert np.all(np.isfinite(Y)) and np.all(Y.real >= 0), (b, s, m)
+
+
+def test_where_the_labels_swap_the_fixed_point_follows_the_travelling_wave():
+    """Both waves decay faster than they turn: root 1 (the larger Re k^2) swaps with root 2 as k_x moves.
+
+    A stiff, shear-soft belt on a short sidewall, m = 4 (a random set on which the secant method alone
+    failed): k_x is the trace wavenumber of the more travelling wave, root 2 below about 751 Hz and
+    root 1 above, and grows smoothly through the swap.
+    """
+    b = replace(TABLE_1, bending_stiffness=213.0, shear_stiffness=1.08e5, tension=1.81e5, width=0.113,
+                bending_loss_factor=0.05, shear_loss_factor=0.04, tension_loss_factor=0.33)
+    s = replace(S, length=0.055, width=0.113, thickness=5.5e-3, bending_stiffness=11.6, modulus=4.7e7,
+                pressure=1.49 * BAR, bending_loss_factor=0.24, tension_loss_factor=0.21)
+    w = 2 * np.pi * np.linspace(742.0, 780.0, 20)
+    Ks = coupled.sidewall_stiffness(w, b, s, m=4, model="above")
+    k = belt.wavenumbers(w, b, m=4, sidewall_stiffness=Ks)
+    j = np.argmax(np.abs(k.real) / np.abs(k), axis=-1)
+    kx = np.abs(k[np.arange(w.size), j].real)
+    assert j[0] == 1 and j[-1] == 0
+    assert_allclose(Ks, sw.straight_stiffness(w, s, kx=kx)[0], rtol=1e-7)
+    assert np.all(np.diff(kx) > 0) and np.max(np.abs(np.diff(kx, 2))) < 0.1 * np.min(np.diff(kx))
+
+
+@pytest.mark.parametrize("m", MODES)
+def test_the_fixed_point_is_continuous_along_a_sweep(m):
+    """TABLE_1: between neighbouring frequencies k_x changes by at most a few times the step in ln omega."""
+    w = 2 * np.pi * np.geomspace(sw.ring_frequency(S), 5000.0, 2000)
+    Ks = coupled.sidewall_stiffness(w, TABLE_1, S, m=m, model="above")
+    k1 = belt.wavenumbers(w, TABLE_1, m=m, sidewall_stiffness=Ks)[:, 0]
+    free = belt.wavenumbers(w, TABLE_1, m=m)[:, 0]
+    travelling = np.abs(free.imag) <= np.abs(free.real)  # below it k_x = 0, the mode's cut-on
+    assert np.all(travelling[np.argmax(travelling):])
+    kx = np.abs(k1.real[travelling])
+    assert np.max(np.abs(np.diff(np.log(kx)))) < 4 * np.log(w[1] / w[0])
+
+
 def test_a_fixed_belt_wave_speed_is_p2s_choice():
     w = W[F > 400]
     Ks = coupled.sidewall_stiffness(w, TABLE_1, S, model="above", belt_wave_speed=100.0, bending=False)

@@ -17,7 +17,7 @@ Two sidewall models, and the switch between them (``model``):
   oblique waves (59)-(62): the belt wave ``exp(-i k_x x)`` drives the sidewall
   with the trace wavenumber k_x. For a wave of the belt, k_x is that wave's own
   wavenumber, which depends on K_s: the pair is solved as a fixed point
-  (k_x -> K_s(k_x) -> root 1 of the belt with that K_s -> k_x), solved by the
+  (k_x -> K_s(k_x) -> root 1 of the belt with that K_s -> k_x), mostly by the
   secant method in a few steps: the sidewall changes the belt's wavenumber by
   a few per cent. ``belt_wave_speed`` replaces the fixed point
   by P2's own choice k_x = omega / c_x (c_x = 100 m/s in its Figures 14, 15).
@@ -35,6 +35,17 @@ dispersion relation per frequency, as in P1. A mode below its cut-on (the
 free belt's root 1 decays faster than it turns, |Im k| > |Re k|) has no
 travelling wave; it moves nearly in phase over its decay length, as at its
 cut-on, and the sidewall is taken at k_x = 0 there.
+
+Just above a cut-on, and where a sidewall resonance in k_x makes K_s negative,
+the fixed point can have several roots, and the one the secant method heads
+for can vanish as frequency rises (a fold: k_x then jumps to the other branch,
+as the physics does). Where both waves decay faster than they turn, the label
+"root 1" (the larger Re k^2) can pass to the other wave as k_x moves, and the
+travelling wave's root is then a root of root 2's equation. Wherever the secant
+method does not converge, a bracket is scanned for and refined by Brent's
+method (:func:`_above`): the root of the more travelling wave nearest the
+neighbouring frequency's solution, so every physical input gets an answer,
+continuous with the free belt's travelling wave along a sweep.
 
 The fixed point makes the dispersion relation (P2 Figure 17) and a fast
 mobility (``method="roots"``). The line-force problem is also solved exactly
@@ -75,8 +86,9 @@ HUB_MASS = 30.0
 PAD_DIAMETER = 0.15
 PAD_MASS = 0.66
 
-#: Fixed-point tolerance on the belt wavenumber (relative) and its iteration limit.
-_TOL, _MAX_ITER = 1e-10, 200
+#: Fixed-point tolerance on the belt wavenumber (relative), the secant method's iteration limit (it
+#: converges in under 30 steps where it converges at all) and the points of the scan for a bracket.
+_TOL, _MAX_ITER, _N_SCAN = 1e-10, 30, 400
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -139,41 +151,94 @@ def _passive(Ks):
 
 
 def _above(w, belt, sidewall, m, opt, kx=None):
-    """K_s above the ring frequency on the angular frequencies w (> 0), and the k_x it was taken at.
+    """K_s above the ring frequency on the angular frequencies w (> 0, 1-D), and the k_x it was taken at.
 
-    Without a given k_x or belt wave speed, k_x solves ``h(q) = Re k_1(omega; K_s(omega, q)) - q = 0``
-    per frequency by the secant method from the free belt's wave (plain substitution can fall into a
-    two-cycle near a mode's cut-on, where root 1 turns from evanescent to travelling).
+    Without a given k_x or belt wave speed, k_x = q solves ``h(q) = |Re k_1(omega; K_s(omega, q))| - q = 0``
+    per frequency, taking the root continuous with the free belt's travelling wave:
+
+    1. The secant method from the free belt's wave, all frequencies at once (plain substitution can
+       fall into a two-cycle near a mode's cut-on, where root 1 turns from evanescent to travelling).
+       It converges in a few steps at nearly every frequency.
+    2. Where it does not, h has no root near the start: where both waves decay faster than they
+       turn, the label root 1 (the larger Re k^2) passes to the other wave as q moves and h jumps;
+       or the root has merged with another and gone (a fold, at a sidewall resonance in q). There,
+       in ascending frequency, ``P(q) = h_1(q) h_2(q)``, continuous in q through a swap of the labels
+       and zero wherever either wave is self-consistent, is scanned on ``[0, 4 max(q_0, |k_free|)]``;
+       Brent's method refines the sign change nearest q_0 of those where the matching wave is the
+       more travelling of the two (the larger ``|Re k| / |k|``: not the near field's own zero,
+       unless it is the only one). q_0 is the solution at the nearest frequency already solved with
+       a travelling wave (a sweep's neighbour), else the free belt's |Re k_1|. The wave found may be
+       root 2. With damping the near field's zero is always there to find; should the scan find no
+       sign change at all, the grid's smallest residual is taken.
     """
-    straight = lambda q: _passive(_sidewall.straight_stiffness(w, sidewall, kx=q, bending=opt.bending)[0])
+    straight = lambda w, q: _passive(_sidewall.straight_stiffness(w, sidewall, kx=q, bending=opt.bending)[0])
 
     if kx is not None:
-        return straight(kx), np.broadcast_to(kx, w.shape)
+        return straight(w, kx), np.broadcast_to(kx, w.shape)
     if opt.belt_wave_speed is not None:
         kx = w / opt.belt_wave_speed
-        return straight(kx), kx
-    # |Re k_1|: below a cut-on the near-field pair has Re k of either sign; the sidewall sees k_x^2
-    G = lambda q: np.abs(_belt.wavenumbers(w, belt, m=m, sidewall_stiffness=straight(q))[..., 0].real)
+        return straight(w, kx), kx
+    waves = lambda w, q: _belt.wavenumbers(w, belt, m=m, sidewall_stiffness=straight(w, q))
     k_free = _belt.wavenumbers(w, belt, m=m)[..., 0]  # the free belt's wave to start from
     # a mode below its cut-on (root 1 decays faster than it turns) moves in phase along the belt
     # over its decay length, as at its cut-on (k = 0): the sidewall is taken at k_x = 0 there
-    evanescent = np.abs(k_free.imag) > np.abs(k_free.real)
-    q_old = np.where(evanescent, 0.0, np.abs(k_free.real))
-    scale = np.abs(k_free)  # converged when the residual is small beside the free wave's |k|
-    h_old = np.where(evanescent, 0.0, G(q_old) - q_old)
+    travelling = np.abs(k_free.imag) <= np.abs(k_free.real)
+    q = np.where(travelling, np.abs(k_free.real), 0.0)
+    i = np.flatnonzero(travelling)
+    # |Re k_1|: below a cut-on the near-field pair has Re k of either sign; the sidewall sees k_x^2
+    h = lambda j, q: np.abs(waves(w[j], q)[..., 0].real) - q
+    q[i], solved = _secant(h, i, q[i], np.abs(k_free[i]))
+    for n in i[~solved][np.argsort(w[i[~solved]])]:  # ascending: a sweep's neighbour is solved first
+        near = i[solved]
+        q0 = q[near[np.argmin(np.abs(np.log(w[near] / w[n])))]] if near.size else abs(k_free[n].real)
+        q[n] = _bracketed(lambda q: waves(np.full(q.shape, w[n]), q), q0, 4 * max(q0, abs(k_free[n])))
+        solved[np.searchsorted(i, n)] = True
+    return straight(w, q), q
+
+
+def _secant(h, i, q, scale):
+    """The secant method on ``h(i, q) = 0`` from q for each index i: the q, and a mask of those converged."""
+    q_old, h_old = q, h(i, q)
     q = np.maximum(q_old + h_old, 0.0)
+    done = np.zeros(q.shape, bool)
+    a = np.arange(q.size)  # the entries still iterating
     for _ in range(_MAX_ITER):
-        h = np.where(evanescent, 0.0, G(q) - q)
-        if np.all(np.abs(h) <= _TOL * np.maximum(scale, q)):
-            return straight(q), q
+        ha = h(i[a], q[a])
+        converged = np.abs(ha) <= _TOL * np.maximum(scale[a], q[a])
+        done[a[converged]] = True
+        a, ha = a[~converged], ha[~converged]
+        if not a.size:
+            break
         with np.errstate(divide="ignore", invalid="ignore"):
-            slope = (h - h_old) / (q - q_old)
+            slope = (ha - h_old[a]) / (q[a] - q_old[a])
         secant = np.isfinite(slope) & (slope < 0)
-        step = np.where(secant, -h / np.where(secant, slope, 1.0), 0.5 * h)
-        q_old, h_old = q, h
-        q = np.maximum(q + step, 0.0)
-    raise RuntimeError(f"the belt wavenumber and the sidewall stiffness did not converge "
-                       f"(largest residual {np.max(np.abs(h) / scale):.2g})")
+        step = np.where(secant, -ha / np.where(secant, slope, 1.0), 0.5 * ha)
+        q_old[a], h_old[a] = q[a], ha
+        q[a] = np.maximum(q[a] + step, 0.0)
+    return q, done
+
+
+def _bracketed(waves, q0, q_max):
+    """The self-consistent q on ``[0, q_max]`` nearest q0 of the more travelling wave, by Brent's method.
+
+    ``waves(q)`` gives both roots of the belt with the sidewall at k_x = q, shape ``q.shape + (2,)``.
+    """
+    from scipy.optimize import brentq
+
+    q = np.linspace(0.0, q_max, _N_SCAN)
+    k = waves(q)
+    h = np.abs(k.real) - q[:, None]
+    P = h[:, 0] * h[:, 1]  # continuous in q, though the labels of the two roots may swap
+    s = np.flatnonzero(np.sign(P[1:]) != np.sign(P[:-1]))
+    if not s.size:
+        return q[np.argmin(np.min(np.abs(h), axis=-1))]
+    j = np.argmin(np.abs(h[s]), axis=-1)  # the wave that matches at each sign change
+    cos = np.abs(k[s].real) / np.abs(k[s])
+    keep = cos[np.arange(s.size), j] >= cos[np.arange(s.size), 1 - j]
+    s = s[keep] if np.any(keep) else s
+    s = s[np.argmin(np.abs(q[s] - q0))]
+    P_at = lambda x: float(np.prod(np.abs(waves(np.array([x]))[0].real) - x))
+    return brentq(P_at, q[s], q[s + 1], xtol=1e-3 * _TOL * q_max)
 
 
 def _regimes(omega, sidewall, model):
