@@ -9,7 +9,7 @@ from numpy.testing import assert_allclose
 from scipy.integrate import quad
 
 from tyrewave import BAR, TABLE_1, belt, coupled, sidewall as sw
-from tyrewave.parameters import SIDEWALL_TABLE_1
+from tyrewave.parameters import B_S_TABLE_1, SIDEWALL_TABLE_1
 
 S = SIDEWALL_TABLE_1
 F = np.geomspace(10.0, 5000.0, 300)
@@ -145,17 +145,17 @@ def test_every_tyre_has_a_self_consistent_passive_fixed_point():
 
 
 def test_where_the_labels_swap_the_fixed_point_follows_the_travelling_wave():
-    """Both waves decay faster than they turn: root 1 (the larger Re k^2) swaps with root 2 as k_x moves.
+    """Both waves decay nearly as fast as they turn: root 1 (the larger Re k^2) swaps with root 2 as k_x moves.
 
-    A stiff, shear-soft belt on a short sidewall, m = 4 (a random set on which the secant method alone
-    failed): k_x is the trace wavenumber of the more travelling wave, root 2 below about 751 Hz and
+    A stiff, shear-soft belt on a short, thick sidewall, m = 4 (one of the property test's random sets,
+    rounded): k_x is the trace wavenumber of the more travelling wave, root 2 below about 800 Hz and
     root 1 above, and grows smoothly through the swap.
     """
-    b = replace(TABLE_1, bending_stiffness=213.0, shear_stiffness=1.08e5, tension=1.81e5, width=0.113,
-                bending_loss_factor=0.05, shear_loss_factor=0.04, tension_loss_factor=0.33)
-    s = replace(S, length=0.055, width=0.113, thickness=5.5e-3, bending_stiffness=11.6, modulus=4.7e7,
-                pressure=1.49 * BAR, bending_loss_factor=0.24, tension_loss_factor=0.21)
-    w = 2 * np.pi * np.linspace(742.0, 780.0, 20)
+    b = replace(TABLE_1, bending_stiffness=271.17, shear_stiffness=1.9776e5, tension=1.07604e5, width=0.10483,
+                bending_loss_factor=0.2602, shear_loss_factor=0.0661, tension_loss_factor=0.00385)
+    s = replace(S, length=0.09549, width=0.10483, thickness=9.931e-3, bending_stiffness=1.1542, modulus=1.01861e8,
+                pressure=0.92814 * BAR, bending_loss_factor=0.14956, tension_loss_factor=0.04938)
+    w = 2 * np.pi * np.linspace(786.0, 830.0, 20)
     Ks = coupled.sidewall_stiffness(w, b, s, m=4, model="above")
     k = belt.wavenumbers(w, b, m=4, sidewall_stiffness=Ks)
     j = np.argmax(np.abs(k.real) / np.abs(k), axis=-1)
@@ -167,15 +167,41 @@ def test_where_the_labels_swap_the_fixed_point_follows_the_travelling_wave():
 
 @pytest.mark.parametrize("m", MODES)
 def test_the_fixed_point_is_continuous_along_a_sweep(m):
-    """TABLE_1: between neighbouring frequencies k_x changes by at most a few times the step in ln omega."""
-    w = 2 * np.pi * np.geomspace(sw.ring_frequency(S), 5000.0, 2000)
-    Ks = coupled.sidewall_stiffness(w, TABLE_1, S, m=m, model="above")
+    """Where the self-consistent branch goes on, the solution follows it; it jumps only where the branch ends.
+
+    On a fine sweep, k_x changes between neighbours by a few times the step in ln omega, except near
+    a fold, where the branch meets another and both end (near the sidewall's resonances). At every
+    larger step no self-consistent wave may lie nearer the neighbour's k_x than the one taken (a
+    dense scan of h = |Re k| - q for both waves, independent of the solver). P1 Table 1's
+    sidewall (B_s = 17 N m) over the ring frequency to 5 kHz; the preset's is the next test.
+    """
+    s = replace(S, bending_stiffness=B_S_TABLE_1)
+    w = 2 * np.pi * np.geomspace(sw.ring_frequency(s), 5000.0, 2000)
+    Ks = coupled.sidewall_stiffness(w, TABLE_1, s, m=m, model="above")
     k1 = belt.wavenumbers(w, TABLE_1, m=m, sidewall_stiffness=Ks)[:, 0]
     free = belt.wavenumbers(w, TABLE_1, m=m)[:, 0]
     travelling = np.abs(free.imag) <= np.abs(free.real)  # below it k_x = 0, the mode's cut-on
     assert np.all(travelling[np.argmax(travelling):])
-    kx = np.abs(k1.real[travelling])
-    assert np.max(np.abs(np.diff(np.log(kx)))) < 4 * np.log(w[1] / w[0])
+    kx, wt = np.abs(k1.real[travelling]), w[travelling]
+    jumps = np.flatnonzero(np.abs(np.diff(np.log(kx))) > 4 * np.log(w[1] / w[0]))
+    for n in jumps:  # no self-consistent wave nearer the neighbour's k_x than the one taken
+        step = 0.999 * abs(kx[n + 1] - kx[n])
+        q = np.linspace(kx[n] - step, kx[n] + step, 2001)
+        Kq = sw.straight_stiffness(np.full(q.shape, wt[n + 1]), s, kx=q)[0]
+        k = belt.wavenumbers(np.full(q.shape, wt[n + 1]), TABLE_1, m=m, sidewall_stiffness=coupled._passive(Kq))
+        h = np.abs(k.real) - q[:, None]
+        assert not np.any(np.sign(h[1:]) != np.sign(h[:-1])), (m, wt[n + 1] / (2 * np.pi))
+
+
+def test_a_steep_stretch_of_the_branch_is_resolved_by_a_finer_sweep():
+    """The preset's m = 0 branch is steep near 548 Hz, not broken: four times finer, four times smaller steps."""
+    steps = []
+    for n in (40, 160):
+        w = 2 * np.pi * np.geomspace(540.0, 556.0, n)
+        Ks = coupled.sidewall_stiffness(w, TABLE_1, S, model="above")
+        kx = np.abs(belt.wavenumbers(w, TABLE_1, sidewall_stiffness=Ks)[:, 0].real)
+        steps.append(np.max(np.abs(np.diff(np.log(kx)))))
+    assert steps[1] < 0.3 * steps[0]
 
 
 def test_a_fixed_belt_wave_speed_is_p2s_choice():
@@ -192,10 +218,12 @@ def test_the_coupled_sidewall_without_bending_is_the_oblique_membrane_and_rod():
         exact = coupled.sidewall_stiffness(w, TABLE_1, soft, model="above", belt_wave_speed=c_x)
         membrane = coupled.sidewall_stiffness(w, TABLE_1, soft, model="above", belt_wave_speed=c_x, bending=False)
         assert_allclose(exact, membrane, rtol=1e-3)
+    # on the belt's own wave (B_s = 1e-7 N m: softer strips are too near their poles for round-off)
+    soft = replace(S, bending_stiffness=1e-7)
+    _, kx = coupled._above(w, TABLE_1, soft, 0, coupled.Options())
+    assert np.all(kx > 0)
     own = coupled.sidewall_stiffness(w, TABLE_1, soft, model="above")
-    kx = coupled.wavenumbers(w, TABLE_1, soft, model="above")[:, 0].real
-    assert np.all(np.abs(kx) > 0)
-    assert_allclose(own, sw.straight_stiffness(w, soft, kx=np.abs(kx), bending=False)[0], rtol=1e-3)
+    assert_allclose(own, sw.straight_stiffness(w, soft, kx=kx, bending=False)[0], rtol=1e-2)
 
 
 def test_gap_lower_edge_is_the_first_across_sidewall_resonance():

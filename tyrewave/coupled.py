@@ -90,6 +90,10 @@ PAD_MASS = 0.66
 #: converges in under 30 steps where it converges at all) and the points of the scan for a bracket.
 _TOL, _MAX_ITER, _N_SCAN = 1e-10, 30, 400
 
+#: A step of ln k_x between neighbouring frequencies larger than this many times the step of ln omega
+#: (or of 1e-3) is a jump between branches, re-solved by continuation.
+_JUMP = 4.0
+
 
 @dataclass(frozen=True, kw_only=True)
 class Options:
@@ -170,6 +174,11 @@ def _above(w, belt, sidewall, m, opt, kx=None):
        a travelling wave (a sweep's neighbour), else the free belt's |Re k_1|. The wave found may be
        root 2. With damping the near field's zero is always there to find; should the scan find no
        sign change at all, the grid's smallest residual is taken.
+    3. Continuation: where several self-consistent roots coexist (a fold near a sidewall resonance
+       brings two more), the secant from the free belt's wave can land on another branch than the
+       neighbouring frequency's. Along the sweep, in ascending frequency, a step of ln q larger than
+       ``_JUMP`` times the step of ln omega is re-solved as in 2 with q_0 the neighbour's root, so the
+       solution follows its branch until the branch itself ends.
     """
     straight = lambda w, q: _passive(_sidewall.straight_stiffness(w, sidewall, kx=q, bending=opt.bending)[0])
 
@@ -188,11 +197,23 @@ def _above(w, belt, sidewall, m, opt, kx=None):
     # |Re k_1|: below a cut-on the near-field pair has Re k of either sign; the sidewall sees k_x^2
     h = lambda j, q: np.abs(waves(w[j], q)[..., 0].real) - q
     q[i], solved = _secant(h, i, q[i], np.abs(k_free[i]))
+    k_wave = np.where(travelling, k_free, 0j)  # the self-consistent wave at each frequency (complex k)
+    k_wave[i[solved]] = waves(w[i[solved]], q[i[solved]])[..., 0]
     for n in i[~solved][np.argsort(w[i[~solved]])]:  # ascending: a sweep's neighbour is solved first
         near = i[solved]
-        q0 = q[near[np.argmin(np.abs(np.log(w[near] / w[n])))]] if near.size else abs(k_free[n].real)
-        q[n] = _bracketed(lambda q: waves(np.full(q.shape, w[n]), q), q0, 4 * max(q0, abs(k_free[n])))
+        k0 = k_wave[near[np.argmin(np.abs(np.log(w[near] / w[n])))]] if near.size else k_free[n]
+        q[n], k_wave[n], _ = _bracketed(lambda q: waves(np.full(q.shape, w[n]), q), k0,
+                                        4 * max(abs(k0), abs(k_free[n])))
         solved[np.searchsorted(i, n)] = True
+    # 3. continuation: where several roots coexist the secant may land on another branch than the
+    # neighbour's; a jump larger than the sweep explains is re-solved nearest the neighbour's wave
+    order = i[np.argsort(w[i])]
+    for prev, n in zip(order[:-1], order[1:]):
+        if abs(np.log(q[n] / q[prev])) > _JUMP * max(abs(np.log(w[n] / w[prev])), 1e-3):
+            root, k, found = _bracketed(lambda q: waves(np.full(q.shape, w[n]), q), k_wave[prev],
+                                        4 * max(q[prev], abs(k_free[n])))
+            if found and abs(k - k_wave[prev]) < abs(k_wave[n] - k_wave[prev]):
+                q[n], k_wave[n] = root, k
     return straight(w, q), q
 
 
@@ -218,27 +239,48 @@ def _secant(h, i, q, scale):
     return q, done
 
 
-def _bracketed(waves, q0, q_max):
-    """The self-consistent q on ``[0, q_max]`` nearest q0 of the more travelling wave, by Brent's method.
+def _bracketed(waves, k0, q_max):
+    """The self-consistent q on ``[0, q_max]`` whose wave is nearest k0, by Brent's method.
 
-    ``waves(q)`` gives both roots of the belt with the sidewall at k_x = q, shape ``q.shape + (2,)``.
+    ``waves(q)`` gives both roots of the belt with the sidewall at k_x = q, shape ``q.shape + (2,)``;
+    k0 is the (complex) wavenumber of the wave to continue, a neighbouring frequency's or the free
+    belt's. The window of 10 % about |Re k0| is scanned finely first (two roots close to a fold lie
+    within one cell of the wide scan), then ``[0, q_max]``. Of the zeros of ``P = h_1 h_2`` those
+    where the matching wave is the more travelling of the two count (not the near field's own
+    zero, unless it is the only one); a sign change of P at a pole of K_s(q) (a sidewall resonance),
+    where the waves jump without a zero, is dropped. Returns q, its wave's k and True; or, with no
+    zero, the grid's smallest residual, its root 1 and False.
     """
     from scipy.optimize import brentq
 
-    q = np.linspace(0.0, q_max, _N_SCAN)
-    k = waves(q)
-    h = np.abs(k.real) - q[:, None]
-    P = h[:, 0] * h[:, 1]  # continuous in q, though the labels of the two roots may swap
-    s = np.flatnonzero(np.sign(P[1:]) != np.sign(P[:-1]))
-    if not s.size:
-        return q[np.argmin(np.min(np.abs(h), axis=-1))]
-    j = np.argmin(np.abs(h[s]), axis=-1)  # the wave that matches at each sign change
-    cos = np.abs(k[s].real) / np.abs(k[s])
-    keep = cos[np.arange(s.size), j] >= cos[np.arange(s.size), 1 - j]
-    s = s[keep] if np.any(keep) else s
-    s = s[np.argmin(np.abs(q[s] - q0))]
-    P_at = lambda x: float(np.prod(np.abs(waves(np.array([x]))[0].real) - x))
-    return brentq(P_at, q[s], q[s + 1], xtol=1e-3 * _TOL * q_max)
+    q_c = abs(k0.real)
+    grids = [np.linspace(0.9 * q_c, 1.1 * q_c, _N_SCAN)] if q_c > 0 else []
+    grids.append(np.linspace(0.0, q_max, _N_SCAN))
+    h_at = lambda x: np.abs(waves(np.array([x]))[0].real) - x
+    for q in grids:
+        k = waves(q)
+        h = np.abs(k.real) - q[:, None]
+        P = h[:, 0] * h[:, 1]  # continuous in q, though the labels of the two roots may swap
+        s = np.flatnonzero(np.sign(P[1:]) != np.sign(P[:-1]))
+        if not s.size:
+            continue
+        j = np.argmin(np.abs(h[s]), axis=-1)  # the wave that matches at each sign change
+        cos = np.abs(k[s].real) / np.abs(k[s])
+        keep = cos[np.arange(s.size), j] >= cos[np.arange(s.size), 1 - j]
+        s = s[keep] if np.any(keep) else s
+        found = []
+        for n in s:
+            r = brentq(lambda x: float(np.prod(h_at(x))), q[n], q[n + 1], xtol=1e-3 * _TOL * q_max)
+            hr = h_at(r)
+            if np.min(np.abs(hr)) <= 1e-6 * max(r, q_max / _N_SCAN):  # a zero, not a pole
+                found.append((r, waves(np.array([r]))[0][np.argmin(np.abs(hr))]))
+        if found:
+            r, k = min(found, key=lambda rk: abs(rk[1] - k0))
+            return r, k, True
+    q = grids[-1]
+    h = np.abs(waves(q).real) - q[:, None]
+    r = q[np.argmin(np.min(np.abs(h), axis=-1))]
+    return r, waves(np.array([r]))[0][0], False
 
 
 def _regimes(omega, sidewall, model):
