@@ -72,7 +72,8 @@ $(VENV)/.lab-installed: requirements-lab.txt $(STAMP)
 lab: $(VENV)/.lab-installed
 	$(BIN)/jupyter lab --ip=127.0.0.1 $$( [ "$$(id -u)" = 0 ] && echo --allow-root ) book/preface.ipynb
 
-# The explorers as a small app with no code showing, on loopback only; Ctrl-C stops it.
+# The explorers as a small app with no code showing, on loopback only; it stops cleanly
+# (the Voila server and every kernel) on Ctrl-C, SIGTERM or SIGHUP.
 explore: $(STAMP)
 	$(BIN)/python -m tyrewave explore --host 127.0.0.1 --port 8866
 

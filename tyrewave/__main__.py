@@ -1,14 +1,21 @@
 """Command line: ``python -m tyrewave figure P1-4 --png F --csv F``, ``figures --out DIR``, ``claims``."""
 
 import argparse
+import errno
 import ipaddress
 import json
+import os
+import signal
+import socket
 import subprocess
 import sys
 from pathlib import Path
 
 from . import claims as _claims
 from . import figures as _figures
+
+#: The signals on which ``explore`` stops Voila and its kernels, then exits.
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 
 
 def _write(fig_id, png=None, csv=None, dpi=100):
@@ -78,8 +85,60 @@ def is_loopback(host):
         return False
 
 
+class _Stop(Exception):
+    """A stop signal (SIGINT, SIGTERM or SIGHUP) reached ``tyrewave explore``."""
+
+
+def _raise_stop(signum, frame):
+    raise _Stop(signum)
+
+
+def _port_error(host, port):
+    """Why Voila could not listen on ``host:port``, or None: the port is bound here as Tornado binds it."""
+    for family, kind, proto, _, addr in socket.getaddrinfo(host, port, type=socket.SOCK_STREAM):
+        with socket.socket(family, kind, proto) as s:
+            s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+            try:
+                s.bind(addr)
+            except OSError as e:  # like Tornado, 'localhost' may go without ::1
+                if not (e.errno == errno.EADDRNOTAVAIL and host == "localhost" and addr[0] == "::1"):
+                    return e.strerror or str(e)
+    return None
+
+
+def _stop_tree(pid, grace=8.0, term=3.0):
+    """Stop Voila (``pid``, leading its own session) and every process it started, within 15 s.
+
+    On SIGTERM Voila stops serving and shuts its kernels down. The kernels lead sessions
+    of their own, so the tree is snapshot first; whatever of it outlives ``grace`` seconds
+    is terminated, and killed if still there ``term`` seconds later.
+    """
+    import psutil
+
+    try:
+        root = psutil.Process(pid)
+        tree = [root, *root.children(recursive=True)]
+    except psutil.NoSuchProcess:
+        return
+    try:
+        os.killpg(pid, signal.SIGTERM)
+    except ProcessLookupError:
+        pass
+    _, alive = psutil.wait_procs(tree, timeout=grace)
+    for end, wait in ((psutil.Process.terminate, term), (psutil.Process.kill, 2.0)):
+        for p in alive:
+            try:
+                end(p)
+            except psutil.NoSuchProcess:
+                pass
+        _, alive = psutil.wait_procs(alive, timeout=wait)
+
+
 def explore(host="127.0.0.1", port=8866, *, open_browser=True):
-    """Serve the explorers of ``app/`` with Voila on a loopback address; Ctrl-C stops it cleanly."""
+    """Serve the explorers of ``app/`` with Voila on a loopback address.
+
+    Ctrl-C, SIGTERM and SIGHUP stop Voila and its kernels, then the command exits.
+    """
     if not is_loopback(host):
         print(f"tyrewave explore: refusing to serve on {host!r}: only a loopback address "
               "(127.0.0.1, ::1, localhost) is allowed", file=sys.stderr)
@@ -87,22 +146,34 @@ def explore(host="127.0.0.1", port=8866, *, open_browser=True):
     if not 0 < port < 65536:
         print(f"tyrewave explore: port must be in 1..65535, got {port}", file=sys.stderr)
         return 2
+    error = _port_error(host, port)
+    if error:
+        print(f"tyrewave explore: cannot serve on {host} port {port}: {error}", file=sys.stderr)
+        return 2
     app = Path(__file__).resolve().parent.parent / "app"
     cmd = [sys.executable, "-m", "voila", str(app), f"--Voila.ip={host}", f"--port={port}",
-           "--Voila.root_dir=" + str(app), "--VoilaConfiguration.show_tracebacks=False"]
+           "--Voila.port_retries=0", "--Voila.root_dir=" + str(app), "--template=tyrewave",
+           "--VoilaConfiguration.show_tracebacks=False"]
     if not open_browser:
         cmd.append("--no-browser")
+    # the template of app/.jupyter/voila/templates/tyrewave: Voila's lab template without CDN links
+    env = dict(os.environ, JUPYTER_PATH=os.pathsep.join(
+        filter(None, [str(app / ".jupyter"), os.environ.get("JUPYTER_PATH")])))
     print(f"tyrewave explorers at http://{host}:{port}/voila/render/index.ipynb (Ctrl-C stops)")
-    proc = subprocess.Popen(cmd)
+    previous = {sig: signal.signal(sig, _raise_stop) for sig in STOP_SIGNALS}
+    proc = None
     try:
+        proc = subprocess.Popen(cmd, env=env, start_new_session=True)
         return proc.wait()
-    except KeyboardInterrupt:
-        proc.terminate()
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+    except _Stop:
+        for sig in STOP_SIGNALS:
+            signal.signal(sig, signal.SIG_IGN)
+        if proc is not None:
+            _stop_tree(proc.pid)
         return 0
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
 
 
 if __name__ == "__main__":

@@ -2,50 +2,60 @@
 
 import html
 import re
+import signal
 import socket
-import subprocess
-import sys
 import time
 import urllib.request
 
 import ipywidgets as W
 import pytest
 
-from conftest import ROOT, SCREENSHOTS
+from conftest import SCREENSHOTS, alive, external_urls
 from tyrewave.__main__ import is_loopback, main
 from tyrewave.widgets import EXPLORERS
-
-
-def _free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-@pytest.fixture(scope="module")
-def app():
-    port = _free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "tyrewave", "explore", "--port", str(port), "--no-browser"],
-                            cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    base = f"http://127.0.0.1:{port}"
-    for _ in range(120):
-        try:
-            urllib.request.urlopen(base + "/", timeout=2)
-            break
-        except OSError:
-            time.sleep(0.5)
-    else:
-        proc.kill()
-        pytest.fail("the explorer app did not start")
-    yield base
-    proc.terminate()
-    proc.wait(timeout=20)
 
 
 def test_refuses_a_non_loopback_address(capsys):
     assert main(["explore", "--host", "0.0.0.0"]) == 2
     assert "only a loopback address" in capsys.readouterr().err
     assert not is_loopback("192.168.1.2") and is_loopback("127.0.0.1") and is_loopback("::1")
+
+
+@pytest.mark.parametrize("port", ["0", "65536", "-1"])
+def test_refuses_a_port_out_of_range(capsys, port):
+    assert main(["explore", "--port", port, "--no-browser"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "port must be in 1..65535" in err
+
+
+def test_refuses_a_port_in_use(capsys):
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen()
+        assert main(["explore", "--port", str(s.getsockname()[1]), "--no-browser"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "Address already in use" in err
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGHUP, signal.SIGINT], ids=lambda s: s.name)
+def test_a_stop_signal_stops_the_app_and_its_kernels(explorer_app, sig):
+    """A page rendered (a kernel runs), then the signal: within 15 s no process of the app and no port remain."""
+    urllib.request.urlopen(explorer_app.url + "/voila/render/hub.ipynb", timeout=60).read()
+    tree = explorer_app.record()
+    assert any("ipykernel" in " ".join(p.cmdline()) for p in tree)
+    start = time.monotonic()
+    explorer_app.proc.send_signal(sig)
+    while time.monotonic() - start < 15 and (explorer_app.proc.poll() is None or alive(tree)
+                                             or explorer_app.port_open()):
+        time.sleep(0.05)
+    assert explorer_app.proc.poll() == 0
+    assert not alive(tree)
+    assert not explorer_app.port_open()
+
+
+def test_the_directory_listing_names_no_external_url(app):
+    page = urllib.request.urlopen(app + "/", timeout=30).read().decode()
+    assert "voila-tree-main" in page and not external_urls(page)
 
 
 def _open(browser, url):
@@ -55,7 +65,8 @@ def _open(browser, url):
     pg.route(lambda u: not u.startswith(("blob:", "data:")),
              lambda r: r.continue_() if r.request.url.startswith("http://127.0.0.1") else (outside.append(r.request.url), r.abort()))
     pg.on("pageerror", lambda e: errors.append(str(e)))
-    pg.goto(url, wait_until="load", timeout=60000)
+    page_html = pg.goto(url, wait_until="load", timeout=60000).text()
+    assert not external_urls(page_html), "the page names an external address"
     return ctx, pg, outside, errors
 
 
@@ -66,6 +77,7 @@ def test_landing_page_lists_every_explorer(browser, app):
     for name in EXPLORERS:
         assert f"{name}.ipynb" in links
     ctx.close()
+    assert not outside, "requests left the machine"
     assert not errors
 
 
@@ -81,6 +93,7 @@ def test_each_explorer_renders_with_labelled_controls(browser, app, name):
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     pg.screenshot(path=str(SCREENSHOTS / f"app_{name}.png"), full_page=True)
     ctx.close()
+    assert not outside, "requests left the machine"
     assert not errors
 
 
@@ -110,6 +123,7 @@ def test_every_explorer_recomputes_what_the_package_computes(browser, app, name)
     pg.wait_for_function("b => [...document.images].map(e => e.src).join() !== b", arg=before, timeout=30000)
     pg.screenshot(path=str(SCREENSHOTS / f"app_{name}_moved.png"), full_page=True)
     ctx.close()
+    assert not outside, "requests left the machine"
     assert not errors
 
 
@@ -122,4 +136,5 @@ def test_a_bad_value_typed_in_the_app_shows_a_message(browser, app):
     pg.wait_for_selector("text=Not drawn", timeout=30000)
     assert pg.locator("text=Traceback").count() == 0
     ctx.close()
+    assert not outside, "requests left the machine"
     assert not errors

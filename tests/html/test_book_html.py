@@ -7,12 +7,9 @@ from urllib.parse import urldefrag, urljoin, urlparse
 
 import pytest
 
-from conftest import HTML, SCREENSHOTS, toc_pages
+from conftest import HTML, SCREENSHOTS, external_urls, toc_pages
 
 PAGES = toc_pages()
-#: Any absolute or protocol-relative address; XML namespace names (www.w3.org) are names, not requests.
-EXTERNAL = re.compile(r"""(?:https?:)?//[\w.-]+\.[a-z]{2,}[^"'\s)<>]*""")
-NAMESPACES = ("http://www.w3.org/", "https://www.w3.org/")
 
 
 class _Links(HTMLParser):
@@ -46,7 +43,7 @@ def test_no_page_or_stylesheet_references_an_external_url(html_root):
         text = f.read_text(encoding="utf-8", errors="replace")
         if f.suffix == ".css":  # comments cite web pages; only url() and @import load anything
             text = " ".join(re.findall(r"url\([^)]*\)|@import[^;]*;", re.sub(r"/\*.*?\*/", "", text, flags=re.S)))
-        hits = [h for h in EXTERNAL.findall(text) if not h.startswith(NAMESPACES)]
+        hits = external_urls(text)
         if hits:
             offenders[str(f.relative_to(html_root))] = hits[:3]
     assert not offenders
