@@ -426,3 +426,18 @@ def test_integral_is_passive_and_converged(monkeypatch):
 def test_bad_method_is_named(call):
     with pytest.raises(ValueError, match="method|belt_wave_speed"):
         call()
+
+
+def test_the_printed_sidewall_forms_are_an_option_of_the_coupled_model():
+    """sidewall_form="paper" takes P2 section 3 as printed; at k_x = 0 (a cut-on) both forms of (57) agree."""
+    w = W[(F > 500) & (F < 2000)]
+    exact = coupled.sidewall_stiffness(w, TABLE_1, S, model="above", belt_wave_speed=100.0, bending=False)
+    paper = coupled.sidewall_stiffness(w, TABLE_1, S, model="above", belt_wave_speed=100.0, bending=False,
+                                       sidewall_form="paper")
+    assert_allclose(paper, sw.straight_stiffness(w, S, kx=w / 100.0, bending=False, form="paper")[0])
+    assert np.max(np.abs(paper / exact - 1)) > 0.3
+    at_cut_on = [coupled.sidewall_stiffness(w, TABLE_1, S, model="above", kx=0.0, bending=False, sidewall_form=f)
+                 for f in ("exact", "paper")]
+    assert_allclose(*at_cut_on)
+    with pytest.raises(ValueError, match="sidewall_form"):
+        coupled.sidewall_stiffness(w, TABLE_1, S, sidewall_form="printed")

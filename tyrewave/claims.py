@@ -921,11 +921,12 @@ def _high_frequency_transmission(p_bar):
     return _coupled.band_attenuation(*_at(p_bar), 400.0, 1000.0)
 
 
-def _attenuation_dips():
+@lru_cache(maxsize=None)
+def _attenuation_dips(sidewall_form="exact"):
     """Frequencies [Hz] of the local minima of |a_3 / a_2| over 400 Hz - 1 kHz, 2 bar."""
     f = np.geomspace(400.0, 1000.0, 61)
-    a = np.abs(_coupled.attenuation(_hz(f), TABLE_1, SIDEWALL_TABLE_1))
-    return [float(f[j]) for j in range(1, f.size - 1) if a[j] < a[j - 1] and a[j] < a[j + 1]]
+    a = np.abs(_coupled.attenuation(_hz(f), TABLE_1, SIDEWALL_TABLE_1, sidewall_form=sidewall_form))
+    return tuple(float(f[j]) for j in range(1, f.size - 1) if a[j] < a[j - 1] and a[j] < a[j + 1])
 
 
 def _belt_wave_transfer_share():
@@ -939,10 +940,9 @@ def _belt_wave_transfer_share():
 
 
 _ABSORBER_NOTE = (
-    "With the sidewall's oblique waves taken consistently (errata, P2-eq57-oblique) the model's a_3 / a_2 has no "
-    "dip between 400 Hz and 1 kHz: under the belt's wave the evanescent in-plane field stiffens the belt edge. "
-    "With P2's printed (62), where that field is a mass, the same model has a dip in the band, a resonance of "
-    "that mass on the sidewall's stiffness: the absorber P2 describes comes from the printed form."
+    "Local minima of the model's a_3 / a_2 between 400 Hz and 1 kHz: {n_dips:.0f}, the lowest at {dip_first:.0f} Hz. "
+    "With P2's section 3 as printed (sidewall_form='paper', the oblique waves' mass of (62) among it): "
+    "{n_dips_paper:.0f}, the lowest at {dip_first_paper:.0f} Hz."
 )
 
 _STIFF_SIDEWALL_NOTE = (
@@ -1333,6 +1333,10 @@ _FACT_FUNCTIONS = {
     "c_T": lambda: float(np.sqrt(_sidewall.sidewall_tension(_theta0(), SIDEWALL_TABLE_1) / SIDEWALL_TABLE_1.mass_per_area)),
     "local_belt": lambda: _coupled.local_stiffness(TABLE_1, SIDEWALL_TABLE_1)["belt"],
     "wheel_hop_0bar_table": lambda: _coupled.wheel_hop_frequency(replace(_table_bs(SIDEWALL_TABLE_1), pressure=0.0)),
+    "n_dips": lambda: len(_attenuation_dips()),
+    "dip_first": lambda: (_attenuation_dips() or (np.nan,))[0],
+    "n_dips_paper": lambda: len(_attenuation_dips("paper")),
+    "dip_first_paper": lambda: (_attenuation_dips("paper") or (np.nan,))[0],
     "local_table": lambda: _coupled.local_stiffness(TABLE_1, _table_bs(SIDEWALL_TABLE_1))["sidewalls"],
 }
 FACTS.update(_FACT_FUNCTIONS)

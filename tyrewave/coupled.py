@@ -108,11 +108,16 @@ class Options:
         Above the ring frequency keep the sidewall's bending (the pinned strip
         solved exactly); False is P2's tension limit (54), i.e. (57) and (62),
         which needs a pressure above zero.
+    sidewall_form : {"exact", "paper"}
+        The straightened sidewall's forms (:func:`tyrewave.sidewall.straight_stiffness`):
+        ``"paper"`` takes P2 section 3 as printed, the oblique waves' ``i omega^2 mu_s / k'``
+        of (57), (62) among them, to show what the printed forms change.
     """
 
     model: str = "switch"
     belt_wave_speed: float = None
     bending: bool = True
+    sidewall_form: str = "exact"
 
     def __post_init__(self):
         if self.model not in MODELS:
@@ -120,6 +125,8 @@ class Options:
         c = self.belt_wave_speed
         if c is not None and not (np.isfinite(c) and c > 0):
             raise ValueError(f"belt_wave_speed must be a positive, finite speed [m/s] or None, got {c!r}")
+        if self.sidewall_form not in ("exact", "paper"):
+            raise ValueError(f"sidewall_form must be 'exact' or 'paper', got {self.sidewall_form!r}")
 
 
 def at_pressure(belt, sidewall, pressure):
@@ -180,7 +187,8 @@ def _above(w, belt, sidewall, m, opt, kx=None):
        ``_JUMP`` times the step of ln omega is re-solved as in 2 with q_0 the neighbour's root, so the
        solution follows its branch until the branch itself ends.
     """
-    straight = lambda w, q: _passive(_sidewall.straight_stiffness(w, sidewall, kx=q, bending=opt.bending)[0])
+    straight = lambda w, q: _passive(_sidewall.straight_stiffness(w, sidewall, kx=q, bending=opt.bending,
+                                                                   form=opt.sidewall_form)[0])
 
     if kx is not None:
         return straight(w, kx), np.broadcast_to(kx, w.shape)
@@ -366,7 +374,7 @@ def _cos_transform(k, f, x):
     return np.sum(fa * d_sin + (fb - fa) / h * (h * np.sin(b * x) / x + d_cos))
 
 
-def _integral_mobility(w, belt, sidewall, m, xs, bending):
+def _integral_mobility(w, belt, sidewall, m, xs, opt):
     """``b w_dot_m(x) / F_0`` at one frequency by the Fourier integral over k, the sidewall at each k.
 
     The belt's equations (P1 (3)-(7), (9)) for ``w = W exp(-i k x)`` with the modal foundation
@@ -381,7 +389,8 @@ def _integral_mobility(w, belt, sidewall, m, xs, bending):
     k1 = float(np.abs(_belt.wavenumbers(w, belt, m=m)[0]))
     k = np.concatenate([np.linspace(0.0, _K_LINEAR * k1, _N_LINEAR, endpoint=False),
                         np.geomspace(_K_LINEAR * k1, _K_MAX * k1, _N_TAIL)])
-    Ks = _passive(_sidewall.straight_stiffness(np.full(k.shape, w), sidewall, kx=k, bending=bending)[0])
+    Ks = _passive(_sidewall.straight_stiffness(np.full(k.shape, w), sidewall, kx=k, bending=opt.bending,
+                                               form=opt.sidewall_form)[0])
     K, _ = _crossbelt.modal_stiffness(np.full(k.shape, w), belt, m, sidewall_stiffness=Ks)
     R = B * k**2 - w**2 * belt.rotary_inertia
     D = k**2 * R / (1 + sx * R) + N * k**2 - w**2 * belt.mass_per_area + K
@@ -441,7 +450,7 @@ def _mobility_integral(omega, belt, sidewall, m, xs, opt):
                                for x in xs], axis=-1)
     flat = out.reshape(-1, len(xs))
     for i in np.flatnonzero(above.ravel()):
-        flat[i] = _integral_mobility(float(w.ravel()[i]), belt, sidewall, m, xs, opt.bending)
+        flat[i] = _integral_mobility(float(w.ravel()[i]), belt, sidewall, m, xs, opt)
     return out
 
 
