@@ -110,22 +110,32 @@ def test_lossless_propagating_root_is_real_and_positive():
 
 
 def test_branches_are_continuous_on_a_fine_axis():
-    """k^2 of each branch moves smoothly; k itself only turns sharply where it passes through 0.
+    """k^2 of each branch moves smoothly wherever a wave travels; the pair of roots moves smoothly everywhere.
 
     On a sidewall foundation root 1 cuts on at the belt/sidewall resonance, where its
     k^2 crosses zero even with damping (the foundation term and the inertia share the
     factor 1/B): there k ~ sqrt(omega - omega_0) has an infinite slope, so its steps are
-    measured in k^2, and k is only required not to flip its sign.
+    measured in k^2, and k is only required not to flip its sign. Below it, on a stiff
+    foundation, both waves decay faster than they turn and with the preset's lossless
+    tension their Re k^2 can meet: the labels may swap there (the module docstring),
+    but the two roots as a pair still move smoothly.
     """
     w = 2 * np.pi * np.geomspace(1, 2e4, 4000)  # 0.25 % steps
-    for ks in (0.0, 1e4, 1e5, 1e6, 3e6):
-        k = belt.wavenumbers(w, TABLE_1, sidewall_stiffness=ks)
-        k2 = k**2
-        scale = np.abs(k2[1:]).sum(axis=-1, keepdims=True)
-        assert np.max(np.abs(np.diff(k2, axis=0)) / scale) < 0.02
-        # no sign flip k -> -k between neighbours: a flip turns k by 180 deg, a cut-on by 90
-        turn = np.angle(k[1:] * np.conj(k[:-1]), deg=True)
-        assert np.max(np.abs(turn)) < 120
+    for belt_ in (TABLE_1, replace(TABLE_1, tension_loss_factor=0.15)):
+        for ks in (0.0, 1e4, 1e5, 1e6, 3e6):
+            k = belt.wavenumbers(w, belt_, sidewall_stiffness=ks)
+            k2 = k**2
+            scale = np.abs(k2[1:]).sum(axis=-1, keepdims=True)
+            step = np.abs(np.diff(k2, axis=0)) / scale
+            swapped = np.abs(k2[1:, ::-1] - k2[:-1]) / scale  # the same pair, labels exchanged
+            pair_step = np.minimum(step.max(axis=-1), swapped.max(axis=-1))
+            assert np.max(pair_step) < 0.02
+            travels = np.any(np.abs(k.imag) < np.abs(k.real), axis=-1)
+            near_fields = ~(travels[1:] & travels[:-1])
+            assert np.max(step[~near_fields]) < 0.02
+            # no sign flip k -> -k between neighbours: a flip turns k by 180 deg, a cut-on by 90
+            turn = np.angle(k[1:] * np.conj(k[:-1]), deg=True)
+            assert np.max(np.abs(turn[~near_fields])) < 120
 
 
 def test_root_two_cuts_on_at_the_rotational_cut_on():

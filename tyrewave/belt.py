@@ -15,8 +15,13 @@ evanescent bending near field at low frequency that becomes the propagating
 "rotational" wave above its cut-on. At each frequency, root 1 is the solution
 ``k^2`` with the larger real part. The label depends on that frequency alone
 (a scalar and an array give the same roots) and the branches it makes are
-continuous in frequency: for m = 0 the two ``Re k^2`` never meet
-(tests/test_belt.py checks it with and without sidewalls).
+continuous in frequency wherever a wave travels. Below the belt/sidewall
+resonance on a stiff foundation both waves decay faster than they turn; there,
+with a lossless tension and a lossy bending stiffness, the two ``Re k^2`` can
+meet and the labels swap between the two near fields. The mobility, a sum over
+both waves, does not notice; the coupled model's fixed point takes the more
+travelling wave (:mod:`tyrewave.coupled`). tests/test_belt.py checks both
+statements with and without sidewalls.
 """
 
 from collections import namedtuple

@@ -423,8 +423,8 @@ CLAIMS = (
         lambda: _belt.crossover_frequencies(TABLE_1)["tension-bending"],
         "tension-bending crossover k_t = k_b: omega = N / sqrt(mu B), the edge of the tension regime",
         "Section 2.3 puts the same edge at 200 Hz, which the crossover matches (P1-2.3-tension-dominates-200); "
-        "the conclusions take section 3's 100 Hz, where the mobility asymptotes (35) and (36) cross, at half "
-        "the wavenumber crossover (114 Hz). The paper's regime edges contradict each other (see the errata, "
+        "the conclusions take section 3's 100 Hz, where the mobility asymptotes (35) and (36) cross, at 114 Hz, "
+        "half the 227 Hz wavenumber crossover. The paper's regime edges contradict each other (see the errata, "
         "P1-regime-boundaries-inconsistent). Checked as a bound (crossover at or above 100 Hz) the statement "
         "would hold for any crossover above 100 Hz.",
     ),

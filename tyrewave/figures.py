@@ -18,7 +18,7 @@ from . import crossbelt as _crossbelt
 from . import measurement as _measurement
 from . import sidewall as _sidewall
 from .parameters import BAR, SIDEWALL_FIG7, SIDEWALL_TABLE_1
-from .parameters import TABLE_1
+from .parameters import P1_TEST_TYRE, TABLE_1
 
 __all__ = [
     "Curve", "FigureSpec", "FIGURES", "figure", "render", "write_csv",
@@ -234,20 +234,24 @@ def _virtual_phase(fig_id, title, method, belt, spacing, first, noise, averages,
                       xscale="linear", yscale="linear", ylim=(0.0, 40.0))
 
 
-def p1_fig13(belt=TABLE_1, f=None, *, spacing=0.15, first=0.3, noise=0.01, averages=40, seed=0, ring=True,
+def p1_fig13(belt=P1_TEST_TYRE, f=None, *, spacing=0.15, first=0.3, noise=0.01, averages=40, seed=0, ring=True,
              excitation="line"):
     """Virtual P1 Figure 13: phase delay between two radial accelerometers, P1 (50).
 
     From :func:`tyrewave.measurement.virtual_experiment` (the analyser's lines,
-    0-6.4 kHz; ``f`` is ignored), with root 1 of the infinite belt for comparison.
+    0-6.4 kHz; ``f`` is ignored), with root 1 of the infinite belt for comparison. The measured
+    tyre of P1 section 5, uninflated (:data:`tyrewave.parameters.P1_TEST_TYRE`), by default.
     """
     return _virtual_phase("P1-13", "Phase slope from two radial accelerometers (virtual)", "radial", belt,
                           spacing, first, noise, averages, seed, ring, excitation)
 
 
-def p1_fig15(belt=TABLE_1, f=None, *, spacing=0.15, first=0.3, noise=0.01, averages=40, seed=0, ring=True,
+def p1_fig15(belt=P1_TEST_TYRE, f=None, *, spacing=0.15, first=0.3, noise=0.01, averages=40, seed=0, ring=True,
              excitation="line"):
-    """Virtual P1 Figure 15: phase of (a3 - a4) / (a1 - a2) from two pairs of longitudinal accelerometers, P1 (54)."""
+    """Virtual P1 Figure 15: phase of (a3 - a4) / (a1 - a2) from two pairs of longitudinal accelerometers, P1 (54).
+
+    On the uninflated test tyre of P1 section 5 by default, as :func:`p1_fig13`.
+    """
     return _virtual_phase("P1-15", "Phase slope from four longitudinal accelerometers (virtual)", "longitudinal",
                           belt, spacing, first, noise, averages, seed, ring, excitation)
 

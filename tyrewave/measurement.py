@@ -20,8 +20,9 @@ showing where the method fails:
   phase no longer grows as k dx.
 * ``excitation="point"``: the pad as a point force on the midline instead of a
   line force across the width. It drives the cross-belt modes of P1 section 4
-  as well, which cut on one after another above about 200 Hz: several waves at
-  once, each with its own speed.
+  as well, which cut on one after another (m = 2 at about 230 Hz on the inflated
+  belt, about 110 Hz on the uninflated test tyre): several waves at once, each
+  with its own speed.
 """
 
 from dataclasses import dataclass

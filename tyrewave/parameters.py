@@ -145,7 +145,7 @@ TABLE_1 = Belt(
 
 #: The tyre of P1 section 5's wave-speed measurements: "an empty treaded tyre", "freely
 #: suspended". A tyre off its rim holds no pressure (P2's inflated tyre, by contrast, is
-#: "mounted on a lightweight aluminium hub"), so its belt carries no pressure tension:
+#: "mounted on a lightweight aluminum hub"), so its belt carries no pressure tension:
 #: N_x = N_y = 0, otherwise TABLE_1. P1 also reads its measured phase speed as half the
 #: group velocity, "as for bending", which is the untensioned belt's relation. The
 #: measurement chapter runs the virtual experiment on the inflated TABLE_1 beside it.

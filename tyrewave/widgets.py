@@ -22,7 +22,7 @@ from . import coupled as _coupled
 from . import crossbelt as _crossbelt
 from . import sidewall as _sidewall
 from . import figures as _figures
-from .parameters import BAR, SIDEWALL_TABLE_1, TABLE_1
+from .parameters import BAR, P1_TEST_TYRE, SIDEWALL_TABLE_1, TABLE_1
 
 __all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "ExperimentExplorer", "SidewallExplorer",
            "dispersion_explorer", "mobility_explorer", "crossbelt_explorer", "experiment_explorer",
@@ -261,7 +261,7 @@ def crossbelt_explorer():
 
 
 class ExperimentExplorer(Explorer):
-    """The virtual wave-speed experiment of P1 section 5: spacing, distance from the pad, noise, averaging."""
+    """The virtual wave-speed experiment of P1 section 5 on its uninflated test tyre: spacing, distance, noise, averaging."""
 
     def fit_band(self):
         """The phase-slope fit band typed into the text field, ``"low-high"`` in Hz."""
@@ -292,7 +292,7 @@ class ExperimentExplorer(Explorer):
 
     def figure_args(self):
         v = self.values()
-        return TABLE_1, {"spacing": v["spacing_mm"] / 1e3, "first": v["first_mm"] / 1e3, "noise": v["noise"],
+        return P1_TEST_TYRE, {"spacing": v["spacing_mm"] / 1e3, "first": v["first_mm"] / 1e3, "noise": v["noise"],
                          "averages": v["averages"], "ring": v["ring"],
                          "excitation": "point" if v["point"] else "line"}
 
