@@ -135,7 +135,7 @@ def test_fit_needs_a_band_and_a_spacing():
 def test_experiment_explorer_spacing_moves_the_phase():
     ex = widgets.experiment_explorer()
     ex.controls["spacing_mm"].value = 300.0
-    r = measurement.virtual_experiment(TABLE_1, spacing=0.3, first=0.3, noise=0.01, averages=40, ring=True,
+    r = measurement.virtual_experiment(P1_TEST_TYRE, spacing=0.3, first=0.3, noise=0.01, averages=40, ring=True,
                                        excitation="line")
     assert_allclose(ex.lines[0].get_ydata(), r.phase)
     assert "m/s" in ex.status.value

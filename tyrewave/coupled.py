@@ -534,7 +534,8 @@ def belt_sidewall_resonance(belt, sidewall, **options):
     """The lowest frequency at which the belt's m = 0 wave cuts on on its sidewalls [Hz].
 
     The first root of :func:`cut_on_frequencies`: (64) with the sidewall's
-    dynamic stiffness (27), whose arcs lend the belt edge their mass.
+    dynamic stiffness (:func:`tyrewave.sidewall.dynamic_stiffness`, (27) with one
+    sidewall's kinetic-energy mass), whose arcs lend the belt edge their mass.
     """
     return cut_on_frequency(belt, sidewall, 0, **options)
 

@@ -143,10 +143,9 @@ ERRATA = (
         "Differentiating the height (3) and the bulge (4) of the arc and dividing, as (5) says, gives the "
         "second form (sympy: tyrewave.derivations.sidewall_displacement_ratio); the printed (6) is about four "
         "times larger at small angles. (8), the tension (9), the dynamic force (10) and the mass term of (27) "
-        "carry the printed ratio. With the derived ratio the lumped equilibrium mass of (10) "
-        "(form='equilibrium' of sidewall.dynamic_mass) moves the sidewall's own resonance from 141 Hz (printed) "
-        "to 240 Hz for the P1 Table 1 sidewall; the package's default mass is one sidewall's kinetic energy "
-        "(P2-eq27-mass), 277 Hz.",
+        "carry the printed ratio. The lumped equilibrium mass of (10) with the derived ratio is form='equilibrium' "
+        "of sidewall.dynamic_mass; the package's default mass is one sidewall's kinetic energy (P2-eq27-mass). "
+        "The sidewall chapter computes what each moves.",
         "tests/test_sidewall.py::test_printed_equation_6_does_not_follow_from_3_to_5",
     ),
     Erratum(
@@ -170,8 +169,7 @@ ERRATA = (
         "parabolic bulge's modal mass times (w_s/w)^2. The printed coefficient's leading term is five times that "
         "(2.5 times halved). For the P1 Table 1 sidewall (theta_0 = 0.537 rad) one sidewall's mass is 1.36 kg/m "
         "against 5.29 kg/m printed (2.65 halved) and 1.82 kg/m from (10) with the derived (6) (0.91 halved); "
-        "the sidewall's own resonance sqrt(K_s(0)/m) is 277 Hz (141 Hz with (27) as printed) and the belt/sidewall "
-        "resonance 199 Hz (126 Hz).",
+        "the sidewall chapter shows the resonances each gives.",
         "tests/test_derivations.py::test_printed_mass_of_27_is_not_one_sidewalls_kinetic_energy",
     ),
     Erratum(
@@ -258,7 +256,7 @@ ERRATA = (
         "The resonance is 'the belt mass ... with the sidewall stiffness': the belt's mass per area mu_x (16 kg/m^2), "
         "not the sidewall's mu_s (11.2 kg/m^2 here), and the Winkler foundation of two sidewalls under a belt of "
         "width b is 2 K_s / b per area (P1 (9), (46)). With a massless sidewall the m = 0 root passes through "
-        "k = 0 exactly at this frequency; the sidewalls' own dynamic mass (10) lowers it further.",
+        "k = 0 exactly at this frequency; the sidewalls' own dynamic mass (P2-eq27-mass) lowers it further.",
         "tests/test_coupled.py::test_equation_64_is_the_cut_on_with_a_massless_sidewall",
     ),
     Erratum(

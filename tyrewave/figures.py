@@ -309,9 +309,10 @@ def _sidewall_spectrum(f, sidewall, *, belt_wave_speed=BELT_WAVE_SPEED, transfer
 def p2_fig7(sidewall=SIDEWALL_FIG7, f=None, *, pressures_bar=(2.0, 1.0, 0.5, 0.25)):
     """P2 Figure 7: |K_s| for several pressures (b = 0.2 m, l_s = 0.08 m).
 
-    Below the ring frequency (28), (27) with the exact geometry; above it the
-    straightened sidewall of P2 section 3 under a belt wave of 100 m/s (the mass
-    loading of (62) that P2 says shows in Figures 7, 8 and 14).
+    Below the ring frequency (28), (27) with the exact geometry and one sidewall's
+    kinetic-energy mass; above it the straightened sidewall of P2 section 3 under a
+    belt wave of 100 m/s: the evanescent in-plane field's stiffness (corrected (62)),
+    where P2 sees a mass loading in Figures 7, 8 and 14.
     """
     f = frequency_axis(10.0, 5000.0, 400) if f is None else np.asarray(f, dtype=float)
     styles = (DOTTED, DASH_DOT, SOLID, DASHED)
