@@ -1190,7 +1190,7 @@ CLAIMS = CLAIMS + (
         "The dips noted around 500 and 700 Hz (two dips).",
         2.0, "-", "at_least", 0.0,
         lambda: float(len(_attenuation_dips())),
-        "number of local minima of |a_3 / a_2| over 400 Hz - 1 kHz, 2 bar",
+        "number of local minima of |a_3 / a_2| on 61 log-spaced frequencies over 400 Hz - 1 kHz, 2 bar",
         _ABSORBER_NOTE,
     ),
     Claim(

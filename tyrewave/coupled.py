@@ -18,8 +18,9 @@ Two sidewall models, and the switch between them (``model``):
   with the trace wavenumber k_x. For a wave of the belt, k_x is that wave's own
   wavenumber, which depends on K_s: the pair is solved as a fixed point
   (k_x -> K_s(k_x) -> root 1 of the belt with that K_s -> k_x), mostly by the
-  secant method in a few steps: the sidewall changes the belt's wavenumber by
-  a few per cent. ``belt_wave_speed`` replaces the fixed point
+  secant method in a few steps, with a bracket and continuation where it needs
+  them (the sidewall can change the belt's wavenumber by tens of per cent just
+  above the ring frequency). ``belt_wave_speed`` replaces the fixed point
   by P2's own choice k_x = omega / c_x (c_x = 100 m/s in its Figures 14, 15).
 * ``"switch"`` (default): "below" up to the ring frequency (28), "above"
   from it, as P2 does. Neither holds between the first across-sidewall
@@ -51,9 +52,9 @@ The fixed point makes the dispersion relation (P2 Figure 17) and a fast
 mobility (``method="roots"``). The line-force problem is also solved exactly
 (``method="integral"``): a Fourier integral over the wavenumber k of the belt's
 response, with the straightened sidewall taken at every k. Near the force the
-two agree within some ten per cent above 600 Hz; half the circumference away
-they differ by up to a factor of three, so :func:`attenuation` uses the
-integral by default.
+two agree within some ten per cent above about 1 kHz; half the circumference
+away they differ by much more (the coupled chapter compares them), so
+:func:`attenuation` uses the integral by default.
 
 Under a pad the belt moves in phase over the pad's length (k_x = 0): the
 sidewalls there are a two-port between the belt and the hub (:func:`pad_stiffness`),
@@ -579,7 +580,7 @@ def attenuation(omega, belt, sidewall, *, distance=None, method="integral", **op
         Distance around the belt from the line force to a_3 [m]; a_2 is beside it.
     method : {"integral", "roots"}
         See :func:`transfer_mobility`. The far side is where the two differ most
-        (up to some 60 % above the ring frequency), so the exact integral is the
+        (the coupled chapter compares them), so the exact integral is the
         default; ``"roots"`` is the fast approximation the explorers use.
     **options
         See :class:`Options`.
