@@ -72,6 +72,7 @@ class FigureSpec:
     panels: int = 1
     kind: str = "lines"  #: "lines", or "beam" for the deformation patterns of P1-3
     panel_titles: tuple = ()
+    panel_ylabels: tuple = ()  #: one y label per panel where the panels show different quantities
     bands: tuple = ()  #: shaded x ranges ``(low, high, label)``, e.g. where a model does not hold
 
     def curve(self, label):
@@ -194,7 +195,7 @@ def p1_fig9(belt=TABLE_1, modes=(0, 1, 2, 3, 4), n=201):
         for m, ls in zip(modes, styles)
     )
     return FigureSpec("P1-9", "Belt modal deformation patterns across the width", "y_per_width", y / belt.width,
-                      curves, "y / b [-]", "w_m(y) / w_m(b/2) [-]", xscale="linear", yscale="linear",
+                      curves, "y / b [-]", "mode shape w_m(y), P1 (42) [-]", xscale="linear", yscale="linear",
                       ylim=(-1.1, 1.1))
 
 
@@ -272,13 +273,13 @@ def p2_fig5(sidewall=SIDEWALL_TABLE_1, n=300):
     t = np.linspace(0.1, np.pi / 2, n)
     F = _sidewall.static_force(t, sidewall) / (sidewall.pressure * sidewall.width)
     curves = (
-        Curve("normalised sidewall stiffness K_T / P", "1/m", _sidewall.tension_stiffness(t, sidewall).real
+        Curve("normalised sidewall stiffness K_T / P", "-", _sidewall.tension_stiffness(t, sidewall).real
               / sidewall.pressure, _style(SOLID)),
         Curve("normalised force F / (P b), tension", "-", np.where(F >= 0, F, np.nan), _style(DOTTED)),
         Curve("normalised force F / (P b), compression", "-", np.where(F < 0, F, np.nan), _style(DASH_DOT)),
     )
     return FigureSpec("P2-5", "Sidewall stiffness and static load as a function of angle", "theta_rad", t, curves,
-                      "theta [rad]", "K_T / P [1/m] and F / (P b) [-]", xscale="linear", yscale="linear",
+                      "theta [rad]", "K_T / P [-] and F / (P b) [-]", xscale="linear", yscale="linear",
                       ylim=(-1.5, 12.0))
 
 
@@ -570,7 +571,7 @@ def p2_fig18(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, modes=(0, 2, 4,
     )
     return FigureSpec("P2-18", "Input mobilities of a line-excited belt with sidewalls", "frequency_Hz", f,
                       curves, "Frequency [Hz]", "Mobility per width [m s$^{-1}$ / (N m$^{-1}$)]",
-                      ylim=(1e-8, 1e-3), bands=_gap_band(sidewall))
+                      ylim=(1e-8, 1e-2), bands=_gap_band(sidewall))
 
 
 #: The local stiffness under the pad measured in P2 section 5.1 [N/m].
@@ -601,9 +602,13 @@ def p2_fig20(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, pad_mass=_coupl
                       curves, "Frequency [Hz]", "|a$_1$ / F| [m s$^{-2}$ / N]", ylim=(1e-3, 1e2))
 
 
+#: One line style per pressure [bar] in every figure of P2 section 5 (P2 Figure 23's: 2 bar solid).
+PRESSURE_STYLES = {0.0: DOTTED, 1.0: DASH_DOT, 1.5: SHORT_DASH, 2.0: SOLID, 3.0: DASHED}
+
+
 def _pressure_curves(f, make, pressures_bar, unit):
-    styles = (DOTTED, DASH_DOT, SOLID, DASHED, SHORT_DASH)
-    return tuple(Curve(f"{p:g} bar", unit, make(p), _style(ls)) for p, ls in zip(pressures_bar, styles))
+    style = lambda p: _style(PRESSURE_STYLES.get(float(p), SOLID), "black" if float(p) in PRESSURE_STYLES else "0.5")
+    return tuple(Curve(f"{p:g} bar", unit, make(p), style(p)) for p in pressures_bar)
 
 
 def p2_attenuation(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, pressures_bar=(0.0, 1.0, 2.0, 3.0),
@@ -735,12 +740,14 @@ def tyre_transmission(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, pressu
         Curve("a3 / a2 around the belt (infinite belt)", "-", np.abs(_coupled.attenuation(w, b, s, method=method)),
               _style(SOLID)),
         Curve("a4 / a1 hub per pad (66)", "-", np.abs(_coupled.hub_acceleration_ratio(
-            w, s, hub_mass=hub_mass, pad_diameter=pad_diameter)), _style(DASHED)),
+            w, s, hub_mass=hub_mass, pad_diameter=pad_diameter)), _style(DASHED), panel=1),
         Curve("F_hub / F through the whole belt, hub held", "-", np.abs(_coupled.hub_force_ratio(w, b, s)),
-              _style(DOTTED, "0.35")),
+              _style(DOTTED, "0.35"), panel=1),
     )
     return FigureSpec("tyre-transmission", "Transmission around the belt and to the hub", "frequency_Hz", f,
-                      curves, "Frequency [Hz]", "Ratio [-]", ylim=(1e-4, 30.0))
+                      curves, "Frequency [Hz]", "Ratio [-]", ylim=(1e-4, 30.0), panels=2,
+                      panel_titles=("around the belt: acceleration ratio", "to the hub: acceleration and force ratios"),
+                      panel_ylabels=("|a$_3$ / a$_2$| [-]", "|a$_4$ / a$_1$|, |F$_{hub}$ / F| [-]"))
 
 
 FIGURES = {"P1-3": p1_fig3, "P1-4": p1_fig4, "P1-6": p1_fig6, "P1-8": p1_fig8, "P1-9": p1_fig9,
@@ -791,8 +798,11 @@ def render(spec, ax=None, *, reference=None, legend=True):
     """
     from matplotlib.figure import Figure
 
+    entries = max(sum(c.panel == i for c in spec.curves) for i in range(spec.panels)) + len(spec.bands)
+    outside = legend and ax is None and spec.kind == "lines" and entries > 4  # a long legend beside the axes
     if ax is None:
-        fig = Figure(figsize=(6.4, 2.2 * spec.panels + 1.8 if spec.panels > 1 else 4.2), dpi=100)
+        width = 6.4 + (2.9 if outside else 0.0)
+        fig = Figure(figsize=(width, 2.2 * spec.panels + 1.8 if spec.panels > 1 else 4.2), dpi=100)
         axes = fig.subplots(spec.panels, 1, squeeze=False)[:, 0]
     else:
         axes = np.atleast_1d(ax)
@@ -817,9 +827,12 @@ def render(spec, ax=None, *, reference=None, legend=True):
             a.set_title(spec.panel_titles[i], fontsize=9, loc="left")
         a.grid(True, which="major", color="0.9", lw=0.6)
         if spec.kind == "lines":
-            a.set_ylabel(spec.ylabel)
+            a.set_ylabel(spec.panel_ylabels[i] if spec.panel_ylabels else spec.ylabel)
         if legend and spec.kind == "lines":
-            a.legend(fontsize=8, frameon=False)
+            if outside:
+                a.legend(fontsize=8, frameon=False, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+            else:
+                a.legend(fontsize=8, frameon=False)
     axes[-1].set_xlabel(spec.xlabel)
     fig.tight_layout()
     return fig
@@ -943,8 +956,12 @@ def element_forces():
     return _finish_drawing(fig, ax, (-2.6, 3.0), (-1.0, 1.3))
 
 
-def show(spec_or_figure, dpi=90, **kwargs):
-    """Display a spec (rendered) or a Figure in a notebook as a PNG; returns nothing."""
+def show(spec_or_figure, dpi=160, **kwargs):
+    """Display a spec (rendered) or a Figure in a notebook as a PNG; returns nothing.
+
+    Saved at ``dpi`` (a 6.4 inch figure is 1024 px wide: sharp on any screen and in print)
+    and displayed at the width it has at 100 dpi.
+    """
     import io
 
     from IPython.display import Image, display
@@ -952,4 +969,4 @@ def show(spec_or_figure, dpi=90, **kwargs):
     fig = render(spec_or_figure, **kwargs) if isinstance(spec_or_figure, FigureSpec) else spec_or_figure
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
-    display(Image(buf.getvalue()))
+    display(Image(buf.getvalue(), width=int(round(fig.get_figwidth() * 100))))

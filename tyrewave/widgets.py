@@ -91,7 +91,8 @@ class Explorer:
         self.spec = self.reference
         self.fig = _figures.render(self.spec, reference=self.reference)
         self.canvas = FigureCanvasAgg(self.fig)
-        self.lines = [ln for ln in self.fig.axes[0].get_lines() if not ln.get_label().startswith("_")]
+        # the curves' lines, panel by panel as render draws them (the reference's have no label)
+        self.lines = [ln for a in self.fig.axes for ln in a.get_lines() if not ln.get_label().startswith("_")]
         for line in self.lines:  # blitting: axes, ticks, legend and reference drawn once
             line.set_animated(True)
         self.canvas.draw()
@@ -123,7 +124,7 @@ class Explorer:
         """Recompute the spec and set the lines' data (no drawing)."""
         belt, kwargs = self.figure_args()
         self.spec = self.figure_fn(belt, self.f, **kwargs)
-        for line, curve in zip(self.lines, self.spec.curves):
+        for line, curve in zip(self.lines, sorted(self.spec.curves, key=lambda c: c.panel), strict=True):
             line.set_ydata(curve.y)
         self.status.value = self.status_text(belt, kwargs) + " (grey: the paper's values)"
 
