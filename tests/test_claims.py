@@ -77,3 +77,14 @@ def test_every_note_quotes_only_computed_facts():
     assert set(claims.FACTS) and all(callable(f) for f in claims.FACTS.values())
     with pytest.raises(KeyError, match="not registered"):
         claims._render("{no_such_fact:.2g}")
+
+
+def test_table_1_names_every_rows_use_and_writes_greek_as_tex():
+    from tyrewave import report
+
+    table = report.table_1_markdown()
+    assert "$eta" not in table and "$rho" not in table and "$mu" not in table
+    assert r"$\eta_{1}$" in table and r"$\rho$" in table
+    rows = table.splitlines()[2:]
+    assert all(row.rstrip(" |").split("|")[-1].strip() for row in rows)
+    assert "m = 0 belt" not in table  # rho, I, B_s and l_s are used

@@ -12,13 +12,34 @@ def _num(v):
     return f"{v:.4g}" if isinstance(v, float) else str(v)
 
 
+#: Where a row of Table 1 that feeds no ``Belt`` field is used, by (symbol, static / frequency).
+_OTHER_USES = {
+    ("E_x", "Static"): "P1 (15) and the virtual experiment's longitudinal axis wave",
+    ("E_y", "Static"): "not used",
+    ("B_s", "700 Hz"): "`B_S_TABLE_1`, shown beside the sidewall presets' thin plate",
+    ("S_x", "100 Hz"): "not used (the 1 kHz value, P1 section 2.2)",
+    ("S_x", "5000 Hz"): "not used (the 1 kHz value, P1 section 2.2)",
+    ("eta_2", "Dynamic"): "not used (0.15, P1 section 6); the mobility chapter shows it",
+    ("I", "Note"): "`rotary_inertia` = rho I",
+    ("rho", "Note"): "`rotary_inertia` = rho I; `Sidewall.density`",
+    ("l_s", "Note"): "`SIDEWALL_TABLE_1.length`",
+}
+
+
+def _tex(symbol):
+    """A Table 1 symbol as TeX: eta_1 -> \\eta_1, mu_x -> \\mu_x, rho -> \\rho."""
+    head, _, tail = symbol.partition("_")
+    head = "\\" + head if head in ("eta", "mu", "rho") else head
+    return f"{head}_{{{tail}}}" if tail else head
+
+
 def table_1_markdown():
-    """P1 Table 1 as printed, with the preset field each row feeds and its value."""
-    rows = ["| characteristic | symbol | part | static / frequency | value | unit | `TABLE_1` field = value |",
+    """P1 Table 1 as printed, with where each row is used: the preset field it feeds and its value."""
+    rows = ["| characteristic | symbol | part | static / frequency | value | unit | used as |",
             "|---|---|---|---|---|---|---|"]
     for name, sym, part, when, value, unit, field in TABLE_1_ROWS:
-        used = f"`{field}` = {_num(getattr(TABLE_1, field))}" if field else "not used (m = 0 belt)"
-        rows.append(f"| {name} | ${sym}$ | {part} | {when} | {_num(value)} | {unit} | {used} |")
+        used = f"`{field}` = {_num(getattr(TABLE_1, field))}" if field else _OTHER_USES.get((sym, when), "not used")
+        rows.append(f"| {name} | ${_tex(sym)}$ | {part} | {when} | {_num(value)} | {unit} | {used} |")
     return "\n".join(rows)
 
 
