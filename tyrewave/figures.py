@@ -599,7 +599,8 @@ def p2_fig20(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, pad_mass=_coupl
         Curve("1 / m, pad with belt 0.66 kg", "m/s^2/N", np.full(f.shape, 1 / pad_mass), grey(SHORT_DASH)),
     )
     return FigureSpec("P2-20", "Input accelerance of the tyre under the pad (predicted)", "frequency_Hz", f,
-                      curves, "Frequency [Hz]", "|a$_1$ / F| [m s$^{-2}$ / N]", ylim=(1e-3, 1e2))
+                      curves, "Frequency [Hz]", "|a$_1$ / F| [m s$^{-2}$ / N]", ylim=(1e-3, 1e2),
+                      bands=_gap_band(sidewall))
 
 
 #: One line style per pressure [bar] in every figure of P2 section 5 (P2 Figure 23's: 2 bar solid).
@@ -724,7 +725,8 @@ def coupled_methods(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1):
     )
     return FigureSpec("coupled-methods", "Two solutions of the belt on its straightened sidewalls", "frequency_Hz", f,
                       curves, "Frequency [Hz]", "|Y| [m s$^{-1}$ / (N m$^{-1}$)], |a$_3$ / a$_2$| [-]", panels=2,
-                      panel_titles=("input mobility per width", "a3 / a2 at half the circumference"))
+                      panel_titles=("input mobility per width", "a3 / a2 at half the circumference"),
+                      panel_ylabels=("|Y| [m s$^{-1}$ / (N m$^{-1}$)]", "|a$_3$ / a$_2$| [-]"))
 
 
 def tyre_transmission(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, pressure_bar=2.0,
@@ -747,7 +749,8 @@ def tyre_transmission(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, pressu
     return FigureSpec("tyre-transmission", "Transmission around the belt and to the hub", "frequency_Hz", f,
                       curves, "Frequency [Hz]", "Ratio [-]", ylim=(1e-4, 30.0), panels=2,
                       panel_titles=("around the belt: acceleration ratio", "to the hub: acceleration and force ratios"),
-                      panel_ylabels=("|a$_3$ / a$_2$| [-]", "|a$_4$ / a$_1$|, |F$_{hub}$ / F| [-]"))
+                      panel_ylabels=("|a$_3$ / a$_2$| [-]", "|a$_4$ / a$_1$|, |F$_{hub}$ / F| [-]"),
+                      bands=_gap_band(s))
 
 
 FIGURES = {"P1-3": p1_fig3, "P1-4": p1_fig4, "P1-6": p1_fig6, "P1-8": p1_fig8, "P1-9": p1_fig9,
