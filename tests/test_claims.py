@@ -55,10 +55,22 @@ def test_cli_claims_json(capsys):
 
 
 def test_markdown_table_has_a_row_per_claim_and_a_note_per_explanation():
-    verdicts = claims.ledger("mobility")
+    verdicts = claims.ledger()
     lines = claims.markdown_table(verdicts).splitlines()
-    assert sum(line.startswith("| P1") for line in lines) == len(verdicts)
-    assert sum(line[:1].isdigit() for line in lines) == sum(bool(v.claim.note) for v in verdicts)
+    assert sum(line.startswith("| P") for line in lines) == len(verdicts)
+    assert sum(line[:1].isdigit() for line in lines) == len({v.note for v in verdicts if v.note})  # each once
+
+
+def test_every_disagreement_has_a_kind_of_cause_and_the_summary_counts_them():
+    verdicts = claims.ledger()
+    assert set(claims.CAUSES) <= {c.id for c in claims.CLAIMS}
+    assert set(claims.CAUSES.values()) <= set(claims.CAUSE_KINDS)
+    off = [v for v in verdicts if not v.agrees]
+    assert all(v.claim.id in claims.CAUSES for v in off), [v.claim.id for v in off if v.claim.id not in claims.CAUSES]
+    line = claims.summary(verdicts)
+    assert f"{len(verdicts) - len(off)} of {len(verdicts)}" in line and f"the {len(off)} that do not" in line
+    folded = claims.markdown_table(verdicts, fold=True)
+    assert folded.startswith(line) and ":::{dropdown}" in folded and folded.endswith(":::")
 
 
 def test_regime_edges_are_values_not_bounds():

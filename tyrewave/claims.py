@@ -52,7 +52,7 @@ from . import measurement as _measurement
 from . import sidewall as _sidewall
 from .parameters import B_S_TABLE_1, BAR, P1_TEST_TYRE, SIDEWALL_FIG7, SIDEWALL_TABLE_1, TABLE_1, belt_tension_from_pressure
 
-__all__ = ["Claim", "Verdict", "CLAIMS", "FACTS", "ledger", "markdown_table", "method_table", "SPEED_OF_SOUND_AIR"]
+__all__ = ["Claim", "Verdict", "CLAIMS", "FACTS", "CAUSES", "CAUSE_KINDS", "ledger", "summary", "markdown_table", "method_table", "SPEED_OF_SOUND_AIR"]
 
 ABOUT = 0.20
 ARITHMETIC = 0.01
@@ -1380,23 +1380,80 @@ def _fmt(v):
     return f"{v:.3g}"
 
 
-def markdown_table(verdicts):
-    """The verdicts as a Markdown table (where, statement, paper, model, verdict), then the notes."""
+#: Why a claim the model does not reproduce disagrees, by kind of cause (the notes give the detail).
+CAUSE_KINDS = {
+    "printed": "a printed equation or number that does not follow from the paper's own model (errata)",
+    "open": "a parameter the papers leave open or give two values of",
+    "inconsistent": "statements of the papers that contradict each other",
+    "approximation": "a small-angle or limiting form used beyond its range",
+    "physics": "physics the paper's estimate leaves out",
+    "scope": "what the model idealises (an infinite belt)",
+}
+
+#: The kind of cause of each claim that the model does not reproduce (a test checks that every
+#: disagreeing claim has one). Chosen from the claim's note, not from its value.
+CAUSES = {
+    "P1-2.2-rotational-cut-on": "printed", "P1-2.3-tension-from-pressure": "printed",
+    "P1-2.3-shear-above-4000": "inconsistent", "P1-2.3-phase-speed-shear": "physics",
+    "P1-2.3-phase-speed-rotational": "physics", "P1-2.3-subsonic": "physics", "P1-3-equal-parts": "physics",
+    "P1-3-shear-above-2000": "inconsistent", "P1-6-tension-below-100": "inconsistent",
+    "P1-6-shear-above-2000": "inconsistent", "P1-6-rotational-longitudinal": "physics", "P1-4-m2-cut-on": "open",
+    "P1-4-m2-rotational": "printed", "P1-4-m2-rotational-higher": "printed", "P1-4-twice-m0-transfer": "physics",
+    "P1-4-hump-3k": "inconsistent", "P1-6-no-modal-above-500": "open", "P2-2-eq20-aspect": "approximation",
+    "P2-1-ring-500": "inconsistent", "P2-2-cube-aspect": "approximation", "P2-2-typical-angle-45": "inconsistent",
+    "P2-3-regime-1300": "open", "P2-3-longitudinal-speed-150": "open", "P2-3-mass-loading": "printed",
+    "P2-4-eq64": "open", "P2-4-cut-on-m2-lowest": "open", "P2-4-cut-on-m6-highest": "open",
+    "P2-4-cut-on-unchanged": "open", "P2-4-rotational-3-5k": "inconsistent", "P2-5-pad-resonance-110": "open",
+    "P2-5-fig12-1.5e6": "open", "P2-5-rigid-body-10Hz": "scope", "P2-5-bending-cut-on-110": "open",
+    "P2-5-belt-ring-400": "physics", "P2-5-local-stiffness": "open", "P2-5-wheel-hop-0bar": "open",
+    "P2-5-cut-on-0bar-measured": "open", "P2-5-cut-on-3bar-measured": "open", "P2-5-cut-on-0bar-theory": "open",
+    "P2-5-cut-on-3bar-theory": "open", "P2-5-absorber-dip": "printed", "P2-5-absorber-two-dips": "physics",
+    "P2-6-tension-until-1k": "open", "P2-6-resonance-100": "open",
+}
+
+
+def summary(verdicts):
+    """One line: how many claims agree, and the kinds of cause of those that do not."""
+    off = [v for v in verdicts if not v.agrees]
+    line = f"**{len(verdicts) - len(off)} of {len(verdicts)}** of these claims agree with the model."
+    if not off:
+        return line
+    counts = {}
+    for v in off:
+        kind = CAUSES.get(v.claim.id, "unexplained")
+        counts[kind] = counts.get(kind, 0) + 1
+    parts = [f"{n} from {CAUSE_KINDS.get(k, 'a cause not yet classified')}"
+             for k, n in sorted(counts.items(), key=lambda kn: -kn[1])]
+    parts[0] = parts[0].replace(" from ", " come from ", 1)
+    return line + f" Of the {len(off)} that do not, " + "; ".join(parts) + ". The notes explain each one."
+
+
+def markdown_table(verdicts, *, fold=True):
+    """The verdicts as a Markdown table (where, statement, paper, model, verdict), then the notes.
+
+    A note shared by several claims is written once. With ``fold`` (a chapter's claims) the
+    summary line comes first and the table and notes follow in a dropdown; ``fold=False``
+    gives the table and notes alone (the ledger's appendix).
+    """
     rows = ["| where | the paper says | paper | model | verdict |", "|---|---|---|---|---|"]
-    notes = []
+    notes = {}
     for v in verdicts:
         c = v.claim
         unit = "" if c.unit == "-" else f" {c.unit}"
         mark = "agrees" if v.agrees else "**disagrees**"
         ref = ""
         if v.note:
-            notes.append(f"{len(notes) + 1}. {c.where}: {v.note}")
-            ref = f" (note {len(notes)})"
+            number = notes.setdefault(v.note, len(notes) + 1)
+            ref = f" (note {number})"
         rows.append(
             f"| {c.where} | {c.statement} | {_fmt(c.paper_value)}{unit} | {_fmt(v.model_value)}{unit} "
             f"| {mark}: {v.deviation}{ref} |"
         )
-    return "\n".join(rows + ([""] + notes if notes else []))
+    listed = [f"{n}. {text}" for text, n in notes.items()]
+    body = "\n".join(rows + ([""] + listed if listed else []))
+    if not fold:
+        return body
+    return f"{summary(verdicts)}\n\n:::{{dropdown}} The claims one by one, with the notes\n{body}\n:::"
 
 
 def method_table(verdicts):
