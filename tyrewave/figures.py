@@ -231,8 +231,9 @@ def _virtual_phase(fig_id, title, method, belt, spacing, first, noise, averages,
         Curve("virtual measurement, phase delay", "rad", r.phase, _style(SOLID)),
         Curve("infinite belt, root 1: Re(k1) dx", "rad", r.model_phase, _style(DASHED, "0.45")),
     )
+    top = 5.0 * np.ceil(max(np.nanmax(r.phase), np.nanmax(r.model_phase)) / 5.0)  # the whole span in view
     return FigureSpec(fig_id, title, "frequency_Hz", r.f, curves, "Frequency [Hz]", "Phase delay [rad]",
-                      xscale="linear", yscale="linear", ylim=(0.0, 40.0))
+                      xscale="linear", yscale="linear", ylim=(min(0.0, float(np.nanmin(r.phase))), float(top)))
 
 
 def p1_fig13(belt=P1_TEST_TYRE, f=None, *, spacing=0.15, first=0.3, noise=0.01, averages=40, seed=0, ring=True,
