@@ -858,7 +858,7 @@ CLAIMS = CLAIMS + (
     ),
     Claim(
         "P2-3-mass-loading", "sidewall_dynamic", "P2 section 3, eq. (62)",
-        "Under a belt wave faster than the sidewall's longitudinal wave, the evanescent longitudinal wave gives a "
+        "Under a belt wave slower than the sidewall's longitudinal wave, the evanescent longitudinal wave gives a "
         "mass loading of approximately mu_s / k_x.",
         1.0, "-", "about", ABOUT,
         lambda: float(np.real(_sidewall.longitudinal_stiffness(_hz(2000.0), SIDEWALL_TABLE_1, kx=_hz(2000.0) / 100.0)[0])

@@ -231,7 +231,7 @@ _E_S, _T_S = 6.7e7, 7e-3
 #:   with 17 N m the two shares are about equal at 2 bar. At 0 bar only bending holds the
 #:   belt, and P2 calls its 0-bar cut-on (about 60 Hz, Figure 23) "rather low because a
 #:   pinned-pinned sidewall value was assumed": a small B_s. Its regime change (56) at
-#:   1300 Hz is also a thin-plate value (with its E_s = 3e7). The chapters show 17 N m beside it.
+#:   1300 Hz needs B_s below 1 N m (with its E_s = 3e7), far from 17 N m. The chapters show 17 N m beside it.
 #: * tension_loss_factor: 0, for the reason of TABLE_1's (the pressure's tension).
 SIDEWALL_TABLE_1 = Sidewall(
     length=0.1, width=0.16, pressure=2 * BAR, bending_stiffness=_E_S * _T_S**3 / 12, modulus=_E_S, density=1.6e3,
