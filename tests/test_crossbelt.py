@@ -194,3 +194,14 @@ def test_the_old_name_exact_warns_and_means_eliminated():
     assert_allclose(old, crossbelt.modal_mobility(OMEGA, TABLE_1, 2, sidewall_stiffness=5e4))
     with pytest.raises(ValueError, match="eliminated"):
         belt.wavenumbers(OMEGA, TABLE_1, form="plate")
+
+
+def test_a_high_mode_cuts_on_above_the_rotational_wave():
+    """In the eliminated form the constant term is (1 - w^2 rho I / S)(K_m - w^2 mu) / B: for m = 16 on the
+    160 mm belt the mode's factor vanishes above sqrt(S / rho I), so the first zero is the rotational cut-on."""
+    f_mode, f_rot = crossbelt.cut_on_frequency(TABLE_1, 16), crossbelt.rotational_cut_on_frequency(TABLE_1, 16)
+    assert f_mode > f_rot
+    assert_allclose(f_rot, belt.rotational_cut_on(TABLE_1))
+    assert_allclose(sorted(crossbelt.cut_on_frequencies(TABLE_1, 16)[:2]), [f_rot, f_mode], rtol=1e-9)
+    for m in range(1, 13):  # below it the mode's zero comes first, as before
+        assert_allclose(crossbelt.cut_on_frequency(TABLE_1, m), crossbelt.cut_on_frequencies(TABLE_1, m)[0], rtol=1e-9)

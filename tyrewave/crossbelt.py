@@ -171,23 +171,58 @@ def cut_on_frequencies(belt, m, *, sidewall_stiffness=0.0, form="eliminated", y_
     return np.array([brentq(lambda x: float(const(x)), f[i], f[i + 1], xtol=1e-9, rtol=1e-12) for i in change])
 
 
+def _mode_factor_zeros(belt, m, kwargs, f_max=2.0e4):
+    """Zeros [Hz] of ``K_m(omega) - omega^2 mu``, the mode's factor of the constant term (lossless, eliminated form).
+
+    In the eliminated form the constant term factors as
+    ``(1 - omega^2 rho I / S)(K_m - omega^2 mu) / B``: the first factor vanishes at the
+    rotational cut-on ``sqrt(S / rho I)`` for every m, the second at the mode's own cut-on.
+    """
+    from scipy.optimize import brentq
+
+    lossless = belt.lossless()
+    ks = float(np.real(kwargs.get("sidewall_stiffness", 0.0)))
+    yr = kwargs.get("y_rotary_inertia", False)
+    g = lambda f: np.real(modal_stiffness(2 * np.pi * np.asarray(f, dtype=float), lossless, m, sidewall_stiffness=ks,
+                                          y_rotary_inertia=yr)[0]) - (2 * np.pi * np.asarray(f)) ** 2 * belt.mass_per_area
+    f = np.geomspace(0.1, kwargs.get("f_max", f_max), 4000)
+    v = g(f)
+    change = np.nonzero(np.sign(v[1:]) != np.sign(v[:-1]))[0]
+    return np.array([brentq(lambda x: float(g(x)), f[i], f[i + 1], xtol=1e-9, rtol=1e-12) for i in change])
+
+
+def _eliminated(kwargs):
+    return _validate.belt_form(kwargs.get("form", "eliminated")) == "eliminated"
+
+
 def cut_on_frequency(belt, m, **kwargs):
     """Cut-on frequency of mode m [Hz]: where its lossless root 1 passes through k = 0.
 
     0 for m = 0 without a sidewall (the tension wave propagates from 0 Hz); with a
-    sidewall, the belt/sidewall resonance. Keyword arguments as for
-    :func:`cut_on_frequencies`.
+    sidewall, the belt/sidewall resonance. In the (default) eliminated form it is the
+    first zero of the mode's factor of the constant term (see :func:`_mode_factor_zeros`),
+    which for a high mode on a narrow belt lies above the rotational cut-on; with
+    ``form="paper"`` the first zero of the constant term (:func:`cut_on_frequencies`).
+    Keyword arguments as for :func:`cut_on_frequencies`.
     """
     m = _validate.mode_order(m)
-    f = cut_on_frequencies(belt, m, **kwargs)
     if m == 0 and not np.any(np.real(kwargs.get("sidewall_stiffness", 0.0))):
         return 0.0
+    f = _mode_factor_zeros(belt, m, kwargs) if _eliminated(kwargs) else cut_on_frequencies(belt, m, **kwargs)
     return float(f[0]) if f.size else np.nan
 
 
 def rotational_cut_on_frequency(belt, m, **kwargs):
-    """Cut-on frequency of the rotational wave (root 2) of mode m [Hz]; see :func:`cut_on_frequencies`."""
+    """Cut-on frequency of the rotational wave (root 2) of mode m [Hz]; see :func:`cut_on_frequencies`.
+
+    In the eliminated form ``sqrt(S / rho I)`` for every m (the other factor of the
+    constant term); with ``form="paper"`` the second zero of P1 (44)'s constant term.
+    """
     m = _validate.mode_order(m)
+    if _eliminated(kwargs):
+        from . import belt as _belt
+
+        return float(_belt.rotational_cut_on(belt))
     f = cut_on_frequencies(belt, m, **kwargs)
     first = 0 if (m == 0 and not np.any(np.real(kwargs.get("sidewall_stiffness", 0.0)))) else 1
     return float(f[first]) if f.size > first else np.nan
