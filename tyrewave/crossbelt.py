@@ -191,8 +191,14 @@ def _mode_factor_zeros(belt, m, kwargs, f_max=2.0e4):
     return np.array([brentq(lambda x: float(g(x)), f[i], f[i + 1], xtol=1e-9, rtol=1e-12) for i in change])
 
 
-def _eliminated(kwargs):
-    return _validate.belt_form(kwargs.get("form", "eliminated")) == "eliminated"
+def _factored(kwargs):
+    """True where the constant term factors as below: the eliminated form without the y rotary inertia.
+
+    With ``y_rotary_inertia`` K_m itself carries ``rho I_y mu omega^4 / S_y``, and for m = 0 the constant
+    term becomes a square that touches zero without changing sign (no rotational cut-on).
+    """
+    return (_validate.belt_form(kwargs.get("form", "eliminated")) == "eliminated"
+            and not kwargs.get("y_rotary_inertia", False))
 
 
 def cut_on_frequency(belt, m, **kwargs):
@@ -202,13 +208,14 @@ def cut_on_frequency(belt, m, **kwargs):
     sidewall, the belt/sidewall resonance. In the (default) eliminated form it is the
     first zero of the mode's factor of the constant term (see :func:`_mode_factor_zeros`),
     which for a high mode on a narrow belt lies above the rotational cut-on; with
-    ``form="paper"`` the first zero of the constant term (:func:`cut_on_frequencies`).
+    ``form="paper"`` or ``y_rotary_inertia`` the first zero of the constant term
+    (:func:`cut_on_frequencies`).
     Keyword arguments as for :func:`cut_on_frequencies`.
     """
     m = _validate.mode_order(m)
     if m == 0 and not np.any(np.real(kwargs.get("sidewall_stiffness", 0.0))):
         return 0.0
-    f = _mode_factor_zeros(belt, m, kwargs) if _eliminated(kwargs) else cut_on_frequencies(belt, m, **kwargs)
+    f = _mode_factor_zeros(belt, m, kwargs) if _factored(kwargs) else cut_on_frequencies(belt, m, **kwargs)
     return float(f[0]) if f.size else np.nan
 
 
@@ -216,10 +223,11 @@ def rotational_cut_on_frequency(belt, m, **kwargs):
     """Cut-on frequency of the rotational wave (root 2) of mode m [Hz]; see :func:`cut_on_frequencies`.
 
     In the eliminated form ``sqrt(S / rho I)`` for every m (the other factor of the
-    constant term); with ``form="paper"`` the second zero of P1 (44)'s constant term.
+    constant term); with ``form="paper"`` or ``y_rotary_inertia`` the second zero of the
+    constant term (NaN where it only touches zero).
     """
     m = _validate.mode_order(m)
-    if _eliminated(kwargs):
+    if _factored(kwargs):
         from . import belt as _belt
 
         return float(_belt.rotational_cut_on(belt))
