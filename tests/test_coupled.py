@@ -441,3 +441,13 @@ def test_the_printed_sidewall_forms_are_an_option_of_the_coupled_model():
     assert_allclose(*at_cut_on)
     with pytest.raises(ValueError, match="sidewall_form"):
         coupled.sidewall_stiffness(w, TABLE_1, S, sidewall_form="printed")
+
+
+def test_the_resonance_with_the_sidewalls_mass_is_the_cut_on():
+    """(64) with the two sidewalls' energy mass added is the m = 0 cut-on below the ring frequency; the sidewall's
+    own resonance is where its K_s of (27) passes through zero."""
+    assert_allclose(coupled.winkler_resonance(TABLE_1, S, mass_form="energy"),
+                    coupled.belt_sidewall_resonance(TABLE_1, S), rtol=1e-6)
+    assert coupled.winkler_resonance(TABLE_1, S, mass_form="paper") < coupled.winkler_resonance(TABLE_1, S)
+    f0 = sw.own_resonance(S)
+    assert abs(sw.dynamic_stiffness(2 * np.pi * f0, S).real) < 1e-9 * abs(sw.dynamic_stiffness(0.0, S))

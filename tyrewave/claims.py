@@ -1259,12 +1259,6 @@ def _theta0(s=SIDEWALL_TABLE_1):
     return _sidewall.equilibrium_angle(s)
 
 
-def _closed_cut_on(s, mass):
-    """(64) with a sidewall mass per length: omega^2 = 2 K_s(0) / (b mu_x + 2 m) [Hz]."""
-    K0 = float(np.real(_sidewall.dynamic_stiffness(0.0, s)))
-    return float(np.sqrt(2 * K0 / (TABLE_1.width * TABLE_1.mass_per_area + 2 * mass)) / (2 * np.pi))
-
-
 def _regime_bs(f, s=SIDEWALL_TABLE_1):
     """The B_s that puts the tension-bending change (56) at f [N m]: B = N_y^2 / (omega^2 mu_s)."""
     return float(_sidewall.sidewall_tension(_theta0(s), s) ** 2 / (_hz(f) ** 2 * s.mass_per_area))
@@ -1288,8 +1282,7 @@ _FACT_FUNCTIONS = {
     "m_dyn": lambda: float(_sidewall.dynamic_mass(_theta0(), SIDEWALL_TABLE_1)),
     "f64": lambda: _coupled.winkler_resonance(TABLE_1, SIDEWALL_TABLE_1),
     "f_cut0": lambda: _coupled.belt_sidewall_resonance(TABLE_1, SIDEWALL_TABLE_1),
-    "f_cut0_paper_mass": lambda: _closed_cut_on(
-        SIDEWALL_TABLE_1, float(_sidewall.dynamic_mass(_theta0(), SIDEWALL_TABLE_1, form="paper"))),
+    "f_cut0_paper_mass": lambda: _coupled.winkler_resonance(TABLE_1, SIDEWALL_TABLE_1, mass_form="paper"),
     "f_cut0_table": lambda: _coupled.belt_sidewall_resonance(TABLE_1, _table_bs(SIDEWALL_TABLE_1)),
     "f0bar_table": lambda: _coupled.belt_sidewall_resonance(
         *_coupled.at_pressure(TABLE_1, _table_bs(SIDEWALL_TABLE_1), 0.0)),

@@ -464,7 +464,7 @@ def input_mobility(omega, belt, sidewall, *, m=0, method="roots", **options):
     return transfer_mobility(omega, belt, sidewall, 0.0, m=m, method=method, **options)
 
 
-def winkler_resonance(belt, sidewall):
+def winkler_resonance(belt, sidewall, *, mass_form=None):
     """The belt/sidewall resonance of P2 (64) [Hz]: ``(1 / 2 pi) sqrt(2 K_s / (b mu_x))``.
 
     The belt's mass per width ``b mu_x`` on the static stiffness of its two
@@ -472,9 +472,17 @@ def winkler_resonance(belt, sidewall):
     Winkler foundation of ``2 K_s / b`` per area and no wave propagates. P2
     prints mu_s (the sidewall's mass per area) and "2 K_s / m"; the belt's
     mass and ``2 K_s / b`` are meant (the errata).
+
+    mass_form : {None, "energy", "equilibrium", "paper"}
+        None: (64), the sidewalls massless. Otherwise the two sidewalls' dynamic
+        mass of :func:`tyrewave.sidewall.dynamic_mass` in that form joins the belt's,
+        ``sqrt(2 K_s(0) / (b mu_x + 2 m_dyn))``: with ``"energy"`` (the package's
+        default) the cut-on :func:`belt_sidewall_resonance` gives below the ring frequency.
     """
     K0 = float(np.real(_sidewall.dynamic_stiffness(0.0, sidewall)))
-    return float(np.sqrt(2 * K0 / (belt.width * belt.mass_per_area)) / (2 * np.pi))
+    m = 0.0 if mass_form is None else float(_sidewall.dynamic_mass(_sidewall.equilibrium_angle(sidewall), sidewall,
+                                                                   form=mass_form))
+    return float(np.sqrt(2 * K0 / (belt.width * belt.mass_per_area + 2 * m)) / (2 * np.pi))
 
 
 def _lossless(belt, sidewall):

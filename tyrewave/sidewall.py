@@ -26,7 +26,7 @@ __all__ = [
     "displacement_ratio_small_angle", "static_force", "equilibrium_angle", "angle_under_load",
     "cavity_volume", "cavity_volume_slope", "tension_stiffness", "tension_stiffness_small_angle",
     "tension_stiffness_aspect", "arc_bending_stiffness", "arc_bending_stiffness_small_angle",
-    "dynamic_mass", "dynamic_stiffness", "ring_frequency", "sidewall_tension", "longitudinal_wavenumber",
+    "dynamic_mass", "dynamic_stiffness", "own_resonance", "ring_frequency", "sidewall_tension", "longitudinal_wavenumber",
     "longitudinal_stiffness", "out_of_plane_wavenumbers", "out_of_plane_wavenumbers_approx", "out_of_plane_stiffness",
     "out_of_plane_stiffness_matrix", "out_of_plane_limits", "regime_frequency", "straight_stiffness",
     "transfer_contributions",
@@ -321,6 +321,17 @@ def dynamic_stiffness(omega, sidewall, *, theta=None, form="energy"):
     else:
         raise ValueError(f"form must be 'energy', 'equilibrium' or 'paper', got {form!r}")
     return K - w**2 * dynamic_mass(t, sidewall, form=form)
+
+
+def own_resonance(sidewall, *, theta=None, form="energy"):
+    """The sidewall's own resonance below its ring frequency [Hz]: where K_s of (27) passes through zero.
+
+    ``(1 / 2 pi) sqrt(Re K_s(0) / m_dyn)``, the static stiffness (25) + (17) on the
+    dynamic mass in ``form`` (:func:`dynamic_mass`); the dip of P2 Figures 7 and 8.
+    """
+    t = equilibrium_angle(sidewall) if theta is None else float(_angle(theta))
+    K0 = float(np.real(dynamic_stiffness(0.0, sidewall, theta=t)))
+    return float(np.sqrt(K0 / dynamic_mass(t, sidewall, form=form)) / (2 * np.pi))
 
 
 def ring_frequency(sidewall, theta=None):
