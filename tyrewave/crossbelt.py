@@ -152,8 +152,6 @@ def cut_on_frequencies(belt, m, *, sidewall_stiffness=0.0, form="eliminated", y_
     of its rotational wave (root 2); for m = 0 without sidewall root 1 propagates
     from 0 Hz and the only one is the rotational cut-on.
     """
-    from scipy.optimize import brentq
-
     from . import belt as _belt
 
     lossless = belt.lossless()
@@ -165,10 +163,17 @@ def cut_on_frequencies(belt, m, *, sidewall_stiffness=0.0, form="eliminated", y_
         )
         return np.real(c)
 
+    return _sign_changes(const, f_max)
+
+
+def _sign_changes(g, f_max):
+    """The frequencies [Hz] where the real function g(f) changes sign on (0.1 Hz, f_max), refined by brentq."""
+    from scipy.optimize import brentq
+
     f = np.geomspace(0.1, f_max, 4000)
-    c = const(f)
-    change = np.nonzero(np.sign(c[1:]) != np.sign(c[:-1]))[0]
-    return np.array([brentq(lambda x: float(const(x)), f[i], f[i + 1], xtol=1e-9, rtol=1e-12) for i in change])
+    v = g(f)
+    change = np.nonzero(np.sign(v[1:]) != np.sign(v[:-1]))[0]
+    return np.array([brentq(lambda x: float(g(x)), f[i], f[i + 1], xtol=1e-9, rtol=1e-12) for i in change])
 
 
 def _mode_factor_zeros(belt, m, kwargs, f_max=2.0e4):
@@ -178,17 +183,12 @@ def _mode_factor_zeros(belt, m, kwargs, f_max=2.0e4):
     ``(1 - omega^2 rho I / S)(K_m - omega^2 mu) / B``: the first factor vanishes at the
     rotational cut-on ``sqrt(S / rho I)`` for every m, the second at the mode's own cut-on.
     """
-    from scipy.optimize import brentq
-
     lossless = belt.lossless()
     ks = float(np.real(kwargs.get("sidewall_stiffness", 0.0)))
     yr = kwargs.get("y_rotary_inertia", False)
     g = lambda f: np.real(modal_stiffness(2 * np.pi * np.asarray(f, dtype=float), lossless, m, sidewall_stiffness=ks,
                                           y_rotary_inertia=yr)[0]) - (2 * np.pi * np.asarray(f)) ** 2 * belt.mass_per_area
-    f = np.geomspace(0.1, kwargs.get("f_max", f_max), 4000)
-    v = g(f)
-    change = np.nonzero(np.sign(v[1:]) != np.sign(v[:-1]))[0]
-    return np.array([brentq(lambda x: float(g(x)), f[i], f[i + 1], xtol=1e-9, rtol=1e-12) for i in change])
+    return _sign_changes(g, kwargs.get("f_max", f_max))
 
 
 def _factored(kwargs):

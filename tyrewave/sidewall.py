@@ -329,7 +329,7 @@ def own_resonance(sidewall, *, theta=None, form="energy"):
     ``(1 / 2 pi) sqrt(Re K_s(0) / m_dyn)``, the static stiffness (25) + (17) on the
     dynamic mass in ``form`` (:func:`dynamic_mass`); the dip of P2 Figures 7 and 8.
     """
-    t = equilibrium_angle(sidewall) if theta is None else float(_angle(theta))
+    t = _theta0(sidewall, theta)
     K0 = float(np.real(dynamic_stiffness(0.0, sidewall, theta=t)))
     return float(np.sqrt(K0 / dynamic_mass(t, sidewall, form=form)) / (2 * np.pi))
 
