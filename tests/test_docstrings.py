@@ -11,6 +11,7 @@ parser below (which is tested on its own).
 
 import importlib
 import inspect
+import pkgutil
 import re
 
 import pytest
@@ -21,7 +22,7 @@ except ImportError:  # numpydoc is not a dependency of the package
     NumpyDocString = None
 
 #: Modules whose public functions all have numpydoc Parameters and Returns sections.
-COVERED = ["tyrewave.sidewall", "tyrewave.coupled"]
+COVERED = ["tyrewave.sidewall", "tyrewave.coupled", "tyrewave.figures", "tyrewave.widgets"]
 
 #: Modules not yet covered (public functions with a Parameters section, as of issue 12: belt 9 of 14,
 #: crossbelt 1 of 12, conventions 3 of 4, parameters 1 of 2, measurement 1 of 9, derivations 17 of 20,
@@ -29,7 +30,7 @@ COVERED = ["tyrewave.sidewall", "tyrewave.coupled"]
 NOT_YET_COVERED = [
     "tyrewave.belt", "tyrewave.crossbelt", "tyrewave.conventions", "tyrewave.parameters",
     "tyrewave.measurement", "tyrewave.derivations", "tyrewave.audit", "tyrewave.report",
-    "tyrewave.claims", "tyrewave.figures", "tyrewave.widgets",
+    "tyrewave.claims",
 ]
 
 
@@ -70,11 +71,22 @@ def documented(doc):
     return names, has_returns
 
 
-def problems(module_name):
-    """What each public function of the module lacks: a summary line, parameters, a Returns section."""
+def modules_of(module_name):
+    """The module, or a package and every module below it (``tyrewave.figures`` and its chapters)."""
     module = importlib.import_module(module_name)
+    found = [module]
+    if hasattr(module, "__path__"):
+        found += [importlib.import_module(info.name)
+                  for info in pkgutil.walk_packages(module.__path__, prefix=module_name + ".")]
+    return found
+
+
+def problems(module_name):
+    """What each public function of the module (or package) lacks: a summary line, parameters, a Returns
+    section."""
     out = []
-    for name, f in sorted(public_functions(module).items()):
+    functions = {f"{m.__name__}.{name}": f for m in modules_of(module_name) for name, f in public_functions(m).items()}
+    for name, f in sorted(functions.items()):
         doc = f.__doc__ or ""
         if not inspect.cleandoc(doc).strip():
             out.append(f"{name}: no docstring")
@@ -102,7 +114,12 @@ def test_modules_not_yet_covered(module_name):
 def test_the_lists_are_disjoint_and_the_covered_modules_have_functions():
     assert not set(COVERED) & set(NOT_YET_COVERED)
     for name in COVERED:
-        assert public_functions(importlib.import_module(name)), name
+        assert any(public_functions(m) for m in modules_of(name)), name
+
+
+def test_a_package_is_checked_with_its_modules():
+    assert {m.__name__ for m in modules_of("tyrewave.figures")} >= {"tyrewave.figures", "tyrewave.figures.render",
+                                                                    "tyrewave.figures.coupled"}
 
 
 _SAMPLE = '''Summary line [-].

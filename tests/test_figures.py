@@ -53,7 +53,58 @@ def test_cli_writes_png_and_csv(tmp_path):
 
 def test_cli_writes_all_figures(tmp_path):
     assert main(["figures", "--out", str(tmp_path)]) == 0
-    assert sorted(p.stem for p in tmp_path.glob("*.png")) == sorted(figures.FIGURES)
+    assert sorted(p.stem for p in tmp_path.glob("*.png")) == sorted(figures.REGISTRY)
+    assert sorted(p.stem for p in tmp_path.glob("*.csv")) == sorted(figures.FIGURES)
+
+
+def test_cli_lists_the_registry(capsys):
+    assert main(["figures", "--list"]) == 0
+    rows = capsys.readouterr().out.splitlines()
+    assert [r.split()[0] for r in rows] == list(figures.REGISTRY)
+    assert all(r.split()[1] == figures.REGISTRY[r.split()[0]].chapter for r in rows)
+
+
+def test_cli_refuses_a_csv_of_a_drawing(tmp_path):
+    with pytest.raises(SystemExit):
+        main(["figure", "element-forces", "--csv", str(tmp_path / "x.csv")])
+    assert not (tmp_path / "x.csv").exists()
+    with pytest.raises(ValueError, match="drawing"):
+        figures.write_csv(figures.element_forces(), str(tmp_path / "y.csv"))
+
+
+def test_every_figure_is_registered_once_in_its_chapter():
+    """The registry holds every figure function the package exports, under the id its spec carries,
+    and each chapter is a chapter of the book, in the book's order."""
+    from pathlib import Path
+
+    exported = {getattr(figures, n) for n in figures.__all__ if n.startswith(("p1_", "p2_fig"))}
+    registered = {e.function for e in figures.REGISTRY.values()}
+    assert exported - {figures.p2_attenuation, figures.p2_hub} <= registered
+    book = Path(__file__).parent.parent / "book"
+    chapters = [e.chapter for e in figures.REGISTRY.values()]
+    assert all((book / f"{c}.ipynb").exists() for c in chapters)
+    toc = (book.parent / "_toc.yml").read_text()
+    order = [toc.index(f"book/{c}\n") for c in chapters]
+    assert order == sorted(order)
+    for fig_id, entry in figures.REGISTRY.items():
+        built = figures.figure(fig_id)
+        assert built.id == fig_id
+        assert isinstance(built, figures.FigureSpec if entry.exportable else figures.Drawing)
+
+
+def test_an_id_registers_once():
+    with pytest.raises(ValueError, match="registered twice"):
+        figures.register("P1-4")(lambda: None)
+    assert figures.REGISTRY["P1-4"].function is figures.p1_fig4
+
+
+@pytest.mark.parametrize("fig_id", sorted(figures.DRAWINGS))
+def test_drawings_render_with_their_alt_text(fig_id):
+    drawing = figures.figure(fig_id)
+    fig = figures.render(drawing)
+    assert len(fig.axes) == len(drawing.panels)
+    assert len(drawing.alt) > 40  # says what is drawn
+    assert all(len(p.items) > 3 for p in drawing.panels)
 
 
 @pytest.mark.parametrize("fig_id", sorted(figures.FIGURES))

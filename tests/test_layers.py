@@ -12,38 +12,73 @@ import tyrewave
 PHYSICS = ["conventions", "parameters", "foundation", "analysis", "belt", "crossbelt", "measurement", "sidewall",
            "coupled", "claims", "errata"]
 
-#: The layers above the physics: the only modules that may import plotting or display.
-PRESENTATION = {"figures", "widgets", "__main__"}
+#: The only modules that may import plotting or display: the renderer, the widgets and the command line.
+PRESENTATION = {"figures.render", "widgets", "__main__"}
 PLOTTING = ("matplotlib", "IPython", "ipywidgets")
 
 PACKAGE = Path(tyrewave.__file__).parent
-MODULES = sorted(p.stem for p in PACKAGE.glob("*.py") if p.stem != "__init__")
+
+
+def _module_names():
+    """Every module of the package, dotted below ``tyrewave``: "belt", "figures" (a package's
+    ``__init__``), "figures.render"."""
+    names = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        parts = path.relative_to(PACKAGE).with_suffix("").parts
+        if parts == ("__init__",):
+            continue
+        names.append(".".join(parts[:-1]) if parts[-1] == "__init__" else ".".join(parts))
+    return names
+
+
+MODULES = _module_names()
+
+
+def _path(module):
+    base = PACKAGE.joinpath(*module.split("."))
+    return base / "__init__.py" if base.is_dir() else base.with_suffix(".py")
+
+
+def _package_of(module):
+    """The dotted package a module's relative imports start from ("" for the top level)."""
+    return module if _path(module).name == "__init__.py" else module.rpartition(".")[0]
+
+
+def _resolve(name):
+    """The module a dotted name below tyrewave refers to: the longest prefix that is a module."""
+    parts = name.split(".")
+    for n in range(len(parts), 0, -1):
+        if ".".join(parts[:n]) in MODULES:
+            return ".".join(parts[:n])
+    return None
 
 
 def _imports(module):
     """Every module a tyrewave module imports, at the top or inside functions: (tyrewave modules, others)."""
-    tree = ast.parse((PACKAGE / f"{module}.py").read_text())
+    tree = ast.parse(_path(module).read_text())
     inside, outside = set(), set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             for alias in node.names:
-                parts = alias.name.split(".")
-                if parts[0] == "tyrewave":
-                    if len(parts) > 1:
-                        inside.add(parts[1])
+                if alias.name.split(".")[0] == "tyrewave":
+                    inside.add(_resolve(alias.name.removeprefix("tyrewave.")))
                 else:
-                    outside.add(parts[0])
+                    outside.add(alias.name.split(".")[0])
         elif isinstance(node, ast.ImportFrom):
             if node.level == 0 and not (node.module or "").startswith("tyrewave"):
                 outside.add(node.module.split(".")[0])
                 continue
-            if node.level > 1:
-                raise AssertionError(f"{module}: a relative import above the package")
-            target = (node.module or "").removeprefix("tyrewave").lstrip(".")
-            if target:
-                inside.add(target.split(".")[0])
-            else:  # from . import belt, crossbelt as _crossbelt
-                inside.update(alias.name for alias in node.names)
+            if node.level == 0:
+                base = (node.module or "").removeprefix("tyrewave").lstrip(".")
+            else:
+                package = _package_of(module).split(".") if _package_of(module) else []
+                if node.level - 1 > len(package):
+                    raise AssertionError(f"{module}: a relative import above the package")
+                package = package[:len(package) - (node.level - 1)]
+                base = ".".join(package + ([node.module] if node.module else []))
+            for alias in node.names:  # from . import belt; from ._spec import Curve
+                full = f"{base}.{alias.name}" if base else alias.name
+                inside.add(full if full in MODULES else _resolve(base) if base else None)
     return inside & set(MODULES), outside
 
 
@@ -84,26 +119,40 @@ def test_the_cycle_finder_finds_a_cycle():
     assert _cycle({"a": {"b"}, "b": set()}) is None
 
 
+def test_the_module_finder_resolves_subpackages():
+    assert {"belt", "figures", "figures.render", "figures.dispersion"} <= set(MODULES)
+    inside, outside = _imports("figures.dispersion")
+    assert {"belt", "figures._spec", "parameters"} <= inside and "numpy" in outside
+    assert {"figures.render", "figures.coupled"} <= _imports("figures")[0]
+
+
 def test_crossbelt_is_above_belt_and_the_foundation_below_both():
     graph = _graph()
     assert "belt" in graph["crossbelt"] and "crossbelt" not in graph["belt"]
     assert "foundation" in graph["belt"]
     assert graph["foundation"] <= {"_validate", "conventions"}
-    top = ast.parse((PACKAGE / "crossbelt.py").read_text()).body
+    top = ast.parse(_path("crossbelt").read_text()).body
     assert any(isinstance(n, ast.ImportFrom) and n.level == 1 and any(a.name == "belt" for a in n.names) for n in top)
 
 
 @pytest.mark.parametrize("module", sorted(set(MODULES) - PRESENTATION))
-def test_no_physics_module_imports_plotting_anywhere(module):
-    """Parsed, so imports inside functions count too."""
+def test_no_physics_or_spec_module_imports_plotting_anywhere(module):
+    """Parsed, so imports inside functions count too: only the renderer, the widgets and the command
+    line import matplotlib or IPython; a figure's spec module never does (nor the renderer's users below)."""
     inside, outside = _imports(module)
     assert not outside & set(PLOTTING)
-    assert not inside & PRESENTATION
+    allowed = {"figures.render"} if module == "figures" else set()  # the package re-exports render
+    assert not (inside & PRESENTATION) - allowed
+
+
+def test_the_renderer_is_the_one_module_that_imports_matplotlib():
+    """The explorers draw through :class:`tyrewave.figures.render.LiveFigure`, so no other module does."""
+    assert {m for m in MODULES if _imports(m)[1] & {"matplotlib", "IPython", "PIL"}} == {"figures.render"}
 
 
 @pytest.mark.parametrize("module", ["sidewall", "coupled"])
 def test_conventions_are_imported_at_the_top(module):
-    tree = ast.parse((PACKAGE / f"{module}.py").read_text())
+    tree = ast.parse(_path(module).read_text())
     top = set(map(id, tree.body))
     late = [n for n in ast.walk(tree) if isinstance(n, (ast.Import, ast.ImportFrom)) and id(n) not in top
             and (getattr(n, "module", None) or "").endswith("conventions")]
@@ -120,14 +169,16 @@ def test_physics_modules_do_not_import_plotting_or_widgets(module):
     assert out.strip() == "[]"
 
 
-def test_figures_do_not_import_widgets():
-    code = "import sys, tyrewave.figures; print('ipywidgets' in sys.modules)"
+def test_figures_load_without_plotting_or_widgets():
+    """matplotlib is imported when a figure is drawn, not when the figures are built."""
+    code = ("import sys, tyrewave.figures as f; spec = f.figure('P1-4'); "
+            "print(sorted(m for m in ('matplotlib', 'ipywidgets', 'IPython') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.strip() == "False"
+    assert out.strip() == "[]"
 
 
 def test_every_zip_in_the_package_is_strict():
     for module in MODULES:
-        for node in ast.walk(ast.parse((PACKAGE / f"{module}.py").read_text())):
+        for node in ast.walk(ast.parse(_path(module).read_text())):
             if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "zip":
                 assert any(k.arg == "strict" for k in node.keywords), f"{module}.py:{node.lineno}: zip without strict"

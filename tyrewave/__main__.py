@@ -21,7 +21,7 @@ STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 def _write(fig_id, png=None, csv=None, dpi=100):
     spec = _figures.figure(fig_id)
     if png:
-        _figures.render(spec).savefig(png, dpi=dpi)
+        _figures.save(spec, png, dpi=dpi)
     if csv:
         _figures.write_csv(spec, csv)
 
@@ -30,12 +30,14 @@ def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m tyrewave", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     one = sub.add_parser("figure", help="write one reproduced figure")
-    one.add_argument("id", choices=sorted(_figures.FIGURES), help="figure id, e.g. P1-4")
-    one.add_argument("--png", help="PNG file to write")
-    one.add_argument("--csv", help="CSV file of the plotted curves")
+    one.add_argument("id", choices=list(_figures.REGISTRY), metavar="ID",
+                     help="figure id, e.g. P1-4; `figures --list` lists them")
+    one.add_argument("--png", help="image file to write (PNG; .svg or .pdf by its name)")
+    one.add_argument("--csv", help="CSV file of the plotted curves (not for a drawing)")
     one.add_argument("--dpi", type=int, default=100)
-    every = sub.add_parser("figures", help="write every reproduced figure (PNG and CSV)")
-    every.add_argument("--out", required=True, help="directory")
+    every = sub.add_parser("figures", help="write every figure (PNG, and CSV of its curves)")
+    every.add_argument("--out", help="directory")
+    every.add_argument("--list", action="store_true", help="list the figure ids, chapters and kinds")
     every.add_argument("--dpi", type=int, default=100)
     led = sub.add_parser("claims", help="print the claims ledger")
     led.add_argument("--json", action="store_true", help="machine-readable output")
@@ -52,12 +54,20 @@ def main(argv=None):
     if args.command == "figure":
         if not (args.png or args.csv):
             parser.error("figure: give --png and/or --csv")
+        if args.csv and not _figures.REGISTRY[args.id].exportable:
+            parser.error(f"figure: {args.id} is a drawing, it has no curves to write as CSV")
         _write(args.id, args.png, args.csv, args.dpi)
     elif args.command == "figures":
+        if args.list:
+            for fig_id, entry in _figures.REGISTRY.items():
+                print(f"{fig_id:18s} {entry.chapter:20s} {'curves' if entry.exportable else 'drawing'}")
+            return 0
+        if not args.out:
+            parser.error("figures: give --out DIR (or --list)")
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
-        for fig_id in _figures.FIGURES:
-            _write(fig_id, out / f"{fig_id}.png", out / f"{fig_id}.csv", args.dpi)
+        for fig_id, entry in _figures.REGISTRY.items():
+            _write(fig_id, out / f"{fig_id}.png", out / f"{fig_id}.csv" if entry.exportable else None, args.dpi)
             print(out / f"{fig_id}.png")
     else:
         verdicts = _claims.ledger(args.chapter)

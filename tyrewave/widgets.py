@@ -14,15 +14,13 @@ from dataclasses import fields, replace
 
 import ipywidgets as W
 import numpy as np
-from IPython.display import display
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from PIL import Image
 
 from . import coupled as _coupled
 from . import crossbelt as _crossbelt
 from . import measurement as _measurement
 from . import sidewall as _sidewall
 from . import figures as _figures
+from .figures.render import LiveFigure, display
 from .parameters import BAR, BELT_WAVE_SPEED, P1_TEST_TYRE, SIDEWALL_TABLE_1, TABLE_1, plate_bending_stiffness
 
 __all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "ExperimentExplorer", "SidewallExplorer",
@@ -52,7 +50,26 @@ def _log_slider(description, value, low, high, step=0.01):
 
 def belt_from_controls(tension_kN, shear_stiffness, bending_loss, shear_loss, tension_loss,
                        rotary_inertia_on, base=TABLE_1):
-    """The Belt that a set of control values describes."""
+    """The Belt that a set of control values describes.
+
+    Parameters
+    ----------
+    tension_kN : float
+        Tension N_x [kN/m], >= 0.
+    shear_stiffness : float
+        Shear stiffness S [N/m], > 0 (``inf`` for no shear flexibility).
+    bending_loss, shear_loss, tension_loss : float
+        Loss factors of the bending stiffness, the shear stiffness and the tension [-], >= 0.
+    rotary_inertia_on : bool
+        Keep the belt's rotary inertia (False sets it to 0).
+    base : Belt, optional
+        The belt the other properties are taken from; P1 Table 1 by default.
+
+    Returns
+    -------
+    Belt
+        ``base`` with these values.
+    """
     return replace(
         base,
         tension=tension_kN * 1e3,
@@ -90,17 +107,15 @@ class Explorer:
         belt, kwargs = self.figure_args()
         self.reference = figure_fn(belt, self.f, **kwargs)
         self.spec = self.reference
-        self.fig = _figures.render(self.spec, reference=self.reference)
-        self.canvas = FigureCanvasAgg(self.fig)
-        # the curves' lines, panel by panel as render draws them (the reference's have no label)
-        self.lines = [ln for a in self.fig.axes for ln in a.get_lines() if not ln.get_label().startswith("_")]
-        for line in self.lines:  # blitting: axes, ticks, legend and reference drawn once
-            line.set_animated(True)
-        self.canvas.draw()
-        self.background = self.canvas.copy_from_bbox(self.fig.bbox)
+        self.live = LiveFigure(self.spec, reference=self.reference)
         for c in self.controls.values():
             c.observe(self._on_change, names="value")
         self.update()
+
+    @property
+    def lines(self):
+        """The figure's curves as matplotlib lines, in the spec's order panel by panel."""
+        return self.live.lines
 
     def make_controls(self):
         """The controls, by name; their initial values are the paper's."""
@@ -125,8 +140,7 @@ class Explorer:
         """Recompute the spec and set the lines' data (no drawing)."""
         belt, kwargs = self.figure_args()
         self.spec = self.figure_fn(belt, self.f, **kwargs)
-        for line, curve in zip(self.lines, sorted(self.spec.curves, key=lambda c: c.panel), strict=True):
-            line.set_ydata(curve.y)
+        self.live.set_curves(self.spec)
         self.status.value = self.status_text(belt, kwargs) + " (grey: the paper's values)"
 
     def parameter_lines(self):
@@ -152,14 +166,7 @@ class Explorer:
         data = base64.b64encode(self.csv_text().encode()).decode()
         self.download.value = (f'<a download="{self.spec.id}.csv" href="data:text/csv;base64,{data}">'
                                "Download the curves and the parameters (CSV)</a>")
-        self.canvas.restore_region(self.background)
-        for line in self.lines:
-            line.axes.draw_artist(line)
-        buf = io.BytesIO()
-        Image.frombuffer("RGBA", self.canvas.get_width_height(), self.canvas.buffer_rgba()).save(
-            buf, format="png", compress_level=1
-        )
-        self.image.value = buf.getvalue()
+        self.image.value = self.live.png()
 
     def _on_change(self, _change):
         self.update()
@@ -248,17 +255,35 @@ class CrossBeltExplorer(Explorer):
 
 
 def dispersion_explorer():
-    """Explorer of the wavenumbers of P1 Figure 4."""
+    """Explorer of the wavenumbers of P1 Figure 4.
+
+    Returns
+    -------
+    BeltExplorer
+        The explorer; display it in a notebook, or take its ``widget``.
+    """
     return BeltExplorer(_figures.p1_fig4)
 
 
 def mobility_explorer():
-    """Explorer of the input and transfer mobility of P1 Figure 8, the m = 0 curves."""
+    """Explorer of the input and transfer mobility of P1 Figure 8, the m = 0 curves.
+
+    Returns
+    -------
+    BeltExplorer
+        The explorer; display it in a notebook, or take its ``widget``.
+    """
     return BeltExplorer(lambda belt, f, **kw: _figures.p1_fig8(belt, f, modes=(), **kw))
 
 
 def crossbelt_explorer():
-    """Explorer of the roots of one cross-belt mode against m = 0 (P1 Figure 10)."""
+    """Explorer of the roots of one cross-belt mode against m = 0 (P1 Figure 10).
+
+    Returns
+    -------
+    CrossBeltExplorer
+        The explorer; display it in a notebook, or take its ``widget``.
+    """
     return CrossBeltExplorer(_figures.p1_fig10)
 
 
@@ -308,7 +333,13 @@ class ExperimentExplorer(Explorer):
 
 
 def experiment_explorer():
-    """Explorer of the virtual radial experiment (P1 Figure 13)."""
+    """Explorer of the virtual radial experiment (P1 Figure 13).
+
+    Returns
+    -------
+    ExperimentExplorer
+        The explorer; display it in a notebook, or take its ``widget``.
+    """
     return ExperimentExplorer(_figures.p1_fig13)
 
 
@@ -347,7 +378,13 @@ class SidewallExplorer(Explorer):
 
 
 def sidewall_explorer():
-    """Explorer of the sidewall's input and transfer dynamic stiffness (P2 Figures 5, 7, 8, 14)."""
+    """Explorer of the sidewall's input and transfer dynamic stiffness (P2 Figures 5, 7, 8, 14).
+
+    Returns
+    -------
+    SidewallExplorer
+        The explorer; display it in a notebook, or take its ``widget``.
+    """
     return SidewallExplorer(_figures.sidewall_stiffness_spectrum)
 
 
@@ -424,12 +461,24 @@ class HubExplorer(Explorer):
 
 
 def tyre_explorer():
-    """Explorer of the belt on its sidewalls: the input mobility of a mode (P2 Figures 17, 18)."""
+    """Explorer of the belt on its sidewalls: the input mobility of a mode (P2 Figures 17, 18).
+
+    Returns
+    -------
+    TyreExplorer
+        The explorer; display it in a notebook, or take its ``widget``.
+    """
     return TyreExplorer(_figures.coupled_mobility)
 
 
 def hub_explorer():
-    """Explorer of the attenuation around the belt and the hub's acceleration (P2 Figures 23, 25)."""
+    """Explorer of the attenuation around the belt and the hub's acceleration (P2 Figures 23, 25).
+
+    Returns
+    -------
+    HubExplorer
+        The explorer; display it in a notebook, or take its ``widget``.
+    """
     return HubExplorer(_figures.tyre_transmission, f=_figures.frequency_axis(10.0, 1000.0, 200))
 
 
@@ -448,7 +497,18 @@ EXPLORERS = {
 
 
 def app_page(name):
-    """One page of the explorer app: a heading, what it shows, and the explorer."""
+    """One page of the explorer app: a heading, what it shows, and the explorer.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`EXPLORERS` (``"dispersion"``, ``"hub"``, ...).
+
+    Returns
+    -------
+    ipywidgets.VBox
+        The page.
+    """
     try:
         title, what, factory = EXPLORERS[name]
     except KeyError:
@@ -459,7 +519,13 @@ def app_page(name):
 
 
 def app_index():
-    """The landing page of the explorer app: a link to each explorer."""
+    """The landing page of the explorer app: a link to each explorer.
+
+    Returns
+    -------
+    ipywidgets.HTML
+        The page.
+    """
     items = "".join(f'<li><a href="{name}.ipynb">{html.escape(t)}</a>: {html.escape(w)}</li>'
                     for name, (t, w, _) in EXPLORERS.items())
     return W.HTML("<h1>tyrewave explorers</h1><p>Waves in a tyre belt, after Pinnington and Briscoe (2002) and "
