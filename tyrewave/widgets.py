@@ -374,7 +374,7 @@ class SidewallExplorer(Explorer):
         t = _sidewall.angle_under_load(kwargs["load"] * s.pressure * s.width, s)
         return (f"&theta; = {np.degrees(t):.1f}&deg;, K<sub>T</sub> = {_sidewall.tension_stiffness(t, s).real:.3g}, "
                 f"K<sub>b</sub> = {_sidewall.arc_bending_stiffness(t, s).real:.3g} N/m<sup>2</sup>, "
-                f"ring frequency {_sidewall.ring_frequency(s, t):.0f} Hz")
+                f"ring frequency {_sidewall.ring_frequency(s, theta=t):.0f} Hz")
 
 
 def sidewall_explorer():
