@@ -3,7 +3,8 @@ parameter of its signature, and a Returns section.
 
 The modules in ``COVERED`` are held to it. Those in ``NOT_YET_COVERED`` are not yet: their check
 is an expected failure, strict, so that when a module comes to pass it fails here and asks to be
-moved to ``COVERED``. A new module goes into one of the two lists.
+moved to ``COVERED``. A module without public functions (``NO_PUBLIC_FUNCTIONS``) is checked to have
+none. A new module goes into one of the three lists.
 
 The docstrings are parsed with numpydoc's parser when numpydoc is installed, else with the small
 parser below (which is tested on its own).
@@ -21,16 +22,20 @@ except ImportError:  # numpydoc is not a dependency of the package
     NumpyDocString = None
 
 #: Modules whose public functions all have numpydoc Parameters and Returns sections.
-COVERED = ["tyrewave.sidewall", "tyrewave.coupled"]
+COVERED = [
+    "tyrewave.sidewall", "tyrewave.coupled", "tyrewave.belt", "tyrewave.crossbelt", "tyrewave.foundation",
+    "tyrewave.conventions", "tyrewave.parameters", "tyrewave.measurement", "tyrewave.analysis",
+]
 
-#: Modules not yet covered (public functions with a Parameters section, as of issue 12: belt 9 of 14,
-#: crossbelt 1 of 12, conventions 3 of 4, parameters 1 of 2, measurement 1 of 9, derivations 17 of 20,
+#: Modules not yet covered (public functions with a Parameters section, as of issue 12: derivations 17 of 20,
 #: audit 1 of 16, report 0 of 4, claims 0 of 4, figures 0 of 40, widgets 0 of 10).
 NOT_YET_COVERED = [
-    "tyrewave.belt", "tyrewave.crossbelt", "tyrewave.conventions", "tyrewave.parameters",
-    "tyrewave.measurement", "tyrewave.derivations", "tyrewave.audit", "tyrewave.report",
-    "tyrewave.claims", "tyrewave.figures", "tyrewave.widgets",
+    "tyrewave.derivations", "tyrewave.audit", "tyrewave.report", "tyrewave.claims", "tyrewave.figures",
+    "tyrewave.widgets",
 ]
+
+#: Modules with no public function (data and classes only): when one gains a function, it moves to COVERED.
+NO_PUBLIC_FUNCTIONS = ["tyrewave.errata"]
 
 
 def public_functions(module):
@@ -101,8 +106,14 @@ def test_modules_not_yet_covered(module_name):
 
 def test_the_lists_are_disjoint_and_the_covered_modules_have_functions():
     assert not set(COVERED) & set(NOT_YET_COVERED)
+    assert not (set(COVERED) | set(NOT_YET_COVERED)) & set(NO_PUBLIC_FUNCTIONS)
     for name in COVERED:
         assert public_functions(importlib.import_module(name)), name
+
+
+@pytest.mark.parametrize("module_name", NO_PUBLIC_FUNCTIONS)
+def test_modules_without_public_functions_have_none(module_name):
+    assert public_functions(importlib.import_module(module_name)) == {}
 
 
 _SAMPLE = '''Summary line [-].

@@ -139,3 +139,17 @@ def test_experiment_explorer_spacing_moves_the_phase():
                                        excitation="line")
     assert_allclose(ex.lines[0].get_ydata(), r.phase)
     assert "m/s" in ex.status.value
+
+
+def test_fit_phase_slope_takes_weights_as_a_keyword_and_the_old_positional_call_warns():
+    f = np.linspace(8.0, 6400.0, 800)
+    w = 2 * np.pi * f
+    H = np.stack([np.ones_like(w), np.exp(-1j * w * 0.15 / 120.0)], axis=1)
+    H21, coh = measurement.analyser_estimate(H, averages=8, noise=0.3, seed=2)
+    phi = measurement.phase_delay(H21)
+    weighted = measurement.fit_phase_slope(f, phi, 0.15, (200.0, 3000.0), weights=coh)
+    with pytest.warns(DeprecationWarning, match="as a keyword"):
+        old = measurement.fit_phase_slope(f, phi, 0.15, (200.0, 3000.0), coh)
+    assert old == weighted
+    # the weights matter: with equal weights the noisy lines pull the fit elsewhere
+    assert measurement.fit_phase_slope(f, phi, 0.15, (200.0, 3000.0)) != weighted

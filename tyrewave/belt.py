@@ -64,23 +64,27 @@ def _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia=False):
 
 
 def characteristic_wavenumbers(omega, belt):
-    """The tension, bending, shear and rotational wavenumbers, P1 (11)-(14).
+    r"""The tension, bending, shear and rotational wavenumbers, P1 (11)-(14).
+
+    .. math::
+
+        k_{tx}^2 = \frac{\omega^2\mu_x}{N_x}, \quad k_{bx}^4 = \frac{\omega^2\mu_x}{B_x}, \quad
+        k_{sx}^2 = \frac{\omega^2\mu_x}{S_x}, \quad k_{cx}^2 = \frac{\omega^2\rho I}{B_x}
 
     Parameters
     ----------
     omega : array_like
         Angular frequency [rad/s], ``>= 0``.
     belt : Belt
-        Belt parameters; complex moduli from its loss factors.
+        The belt (:class:`tyrewave.parameters.Belt`); uses N_x, B_x, S_x with their loss factors
+        (complex moduli ``X (1 + i eta)``), mu_x and rho I.
 
     Returns
     -------
     CharacteristicWavenumbers
-        ``tension`` k_t with k_t^2 = omega^2 mu / N (inf where N = 0), P1 (11);
-        ``bending`` k_b with k_b^4 = omega^2 mu / B, P1 (12);
-        ``shear`` k_s with k_s^2 = omega^2 mu / S (0 for S = inf), P1 (13);
-        ``rotational`` k_c with k_c^2 = omega^2 rho I / B, P1 (14).
-        Each of ``omega``'s shape, the outgoing root [rad/m].
+        ``tension`` k_t (inf where N_x = 0), ``bending`` k_b, ``shear`` k_s (0 for S_x = inf) and
+        ``rotational`` k_c [rad/m], each an ndarray of complex of omega's shape, the outgoing root
+        (``Im k <= 0``, :func:`tyrewave.conventions.outgoing_root`).
     """
     w = _validate.frequency(omega)
     B, s, N = _moduli(belt)
@@ -96,53 +100,48 @@ def characteristic_wavenumbers(omega, belt):
 
 
 def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
-    """Coefficients of the dispersion relation ``a k^4 + b k^2 + c = 0``.
+    r"""Coefficients of the dispersion relation ``a k^4 + b k^2 + c = 0``, P1 (17), corrected: see errata P1-eq17-sign.
+
+    With ``Phi = N_x/S_x``, ``chi = N_x/B_x``, the characteristic wavenumbers (11)-(14) and the
+    foundation per area K (``2 K_s / b`` for m = 0, P1 (9); the mode's K_m for m > 0), the
+    default ``form="eliminated"`` is
+
+    .. math::
+
+        a = 1 + \Phi, \quad
+        b = \chi - (1 + \Phi) k_{cx}^2 - k_{sx}^2 + \frac{K}{S_x}, \quad
+        c = -(k_{bx}^4 - k_{sx}^2 k_{cx}^2) + \frac{K}{B_x}\left(1 - \frac{\omega^2\rho I}{S_x}\right)
+
+    and ``form="paper"`` drops ``K / S_x`` from b and ``-K omega^2 rho I / (B_x S_x)`` from c
+    (P1 (10), (17) and (44) keep the foundation in the constant term only).
 
     Parameters
     ----------
-    omega : array_like
-        Angular frequency [rad/s], ``>= 0``.
-    belt : Belt
-        Belt parameters.
-    m : int, optional
-        Cross-belt mode order (P1 section 4); its cross-belt stiffness joins the
-        foundation K (:func:`tyrewave.foundation.modal_stiffness`).
-    sidewall_stiffness : array_like, optional
-        K_s, dynamic stiffness per length of ONE sidewall [N/m^2], broadcastable
-        with ``omega``; both sidewalls load the belt with ``2 K_s / b`` per area
-        (``4 K_s / b`` on a mode m > 0).
-    y_rotary_inertia : bool, optional
-        Keep the term of P1 (39) that the paper drops (see :mod:`tyrewave.crossbelt`).
-    form : {"eliminated", "paper"}
-        ``"eliminated"``: the relation that follows from P1 (3)-(7) with the
-        foundation of (9), the bending rotation eliminated (for a cross-belt
-        mode m > 0 the mode's foundation K_m carried through the same
-        one-dimensional elimination: not the exact plate). ``"paper"``: P1 (17)
-        with its constant term's sign corrected, the foundation only in the
-        constant term, as in P1 (10) and (44). ``"exact"``, the old name of
+    omega, belt, m, sidewall_stiffness, y_rotary_inertia
+        As for :func:`wavenumbers` (omega [rad/s] ``>= 0``, m an integer ``>= 0``, K_s [N/m^2]
+        with ``Im K_s >= 0``).
+    form : {"eliminated", "paper"}, optional
+        ``"eliminated"`` (default): the relation that follows from P1 (3)-(7) with the
+        foundation of (9), the bending rotation eliminated (for a cross-belt mode m > 0 the
+        mode's foundation K_m carried through the same one-dimensional elimination: not the
+        exact plate), errata P1-eq10-foundation. ``"paper"``: P1 (17) with its constant term's
+        sign corrected, the foundation only in the constant term. ``"exact"``, the old name of
         ``"eliminated"``, still works with a DeprecationWarning.
 
     Returns
     -------
     a, b, c : ndarray of complex
-        With ``Phi = N/S``, ``chi = N/B`` and the foundation per area K
-        (``2 K_s / b`` for m = 0)::
-
-            a = 1 + Phi
-            b = chi - (1 + Phi) k_c^2 - k_s^2 + K / S
-            c = -(k_b^4 - k_s^2 k_c^2) + (K / B) (1 - omega^2 rho I / S)
-
-        [-], [rad^2/m^2], [rad^4/m^4].
+        The three coefficients [-], [rad^2/m^2], [rad^4/m^4], of the broadcast shape of omega
+        and ``sidewall_stiffness``.
 
     Notes
     -----
-    P1 (17) prints the constant term as ``+(k_b^4 - k_s^2 k_c^2 - ...)``;
-    substituting ``w = W exp(-i k x)`` into P1 (16) gives the opposite sign
-    (with the printed sign a tensionless Euler beam would have ``k^4 = -k_b^4``
-    and no propagating wave). P1 (10) keeps only ``K / B`` of the foundation;
-    eliminating the bending rotation from (3)-(7) and (9) also gives the
-    ``K / S`` and ``-K omega^2 rho I / (B S)`` terms. Both are derived in
-    :mod:`tyrewave.derivations` and listed in the book's errata.
+    P1 (17) prints the constant term as ``+(k_b^4 - k_s^2 k_c^2 - ...)``; substituting
+    ``w = W exp(-i k x)`` into P1 (16) gives the opposite sign (with the printed sign a
+    tensionless Euler beam would have ``k^4 = -k_b^4`` and no propagating wave), errata
+    P1-eq17-sign. P1 (10) keeps only ``K / B`` of the foundation; eliminating the bending
+    rotation from (3)-(7) and (9) also gives the ``K / S`` and ``-K omega^2 rho I / (B S)``
+    terms, errata P1-eq10-foundation. Both are derived in :mod:`tyrewave.derivations`.
     """
     form = _validate.belt_form(form)
     w = _validate.frequency(omega)
@@ -176,37 +175,49 @@ def _quadratic_roots(a, b, c):
 
 
 def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
-    """Root 1 and root 2 of the belt's dispersion relation, P1 (17).
+    r"""Root 1 and root 2 of the belt's dispersion relation, P1 (17), corrected: see errata P1-eq17-sign.
+
+    The roots ``k^2`` of ``a k^4 + b k^2 + c = 0`` (:func:`dispersion_coefficients`),
+
+    .. math::
+
+        k^2 = \frac{-b \pm \sqrt{b^2 - 4ac}}{2a},
+
+    root 1 the one with the larger real part, each ``k`` the outgoing root of its ``k^2``. For a mode m > 0 the
+    relation is P1 (44), corrected: see errata P1-eq44-sidewall-sign.
 
     Parameters
     ----------
     omega : array_like
         Angular frequency [rad/s], ``>= 0``.
     belt : Belt
-        Belt parameters (complex moduli from the loss factors).
+        The belt (:class:`tyrewave.parameters.Belt`), e.g. ``TABLE_1``; complex moduli from its
+        loss factors.
     m : int, optional
-        Cross-belt mode order: 0 (uniform across the width, P1 section 2) or
-        m > 0 (P1 section 4, (44)).
+        Cross-belt mode order, an integer ``>= 0``: 0 (default, uniform across the width, P1
+        section 2) or m > 0 (P1 section 4, its foundation K_m of
+        :func:`tyrewave.foundation.modal_stiffness`).
     sidewall_stiffness : array_like, optional
-        K_s, dynamic stiffness per length of ONE sidewall [N/m^2], a scalar or
-        an array broadcastable with ``omega``.
-    form : {"eliminated", "paper"}
+        K_s, dynamic stiffness per length of ONE sidewall [N/m^2], finite with ``Im K_s >= 0``
+        (passive), a scalar or an array broadcastable with omega; both sidewalls load the belt
+        with ``2 K_s / b`` per area (``4 K_s / b`` on a mode m > 0). 0 by default.
+    form : {"eliminated", "paper"}, optional
         See :func:`dispersion_coefficients`.
     y_rotary_inertia : bool, optional
-        See :mod:`tyrewave.crossbelt`.
+        Keep the term ``-rho I_y k_sy^2`` of mu' in P1 (39) that the paper drops (see
+        :mod:`tyrewave.crossbelt`); False by default.
 
     Returns
     -------
     k : ndarray of complex, shape ``omega.shape + (2,)``
-        Root 1 and root 2 [rad/m], each with ``Im k <= 0`` (``Re k > 0`` where
-        real) under ``exp(+i omega t)``, waves ``exp(-i k x)``; root 1 has the
-        larger ``Re k^2``.
+        Root 1 and root 2 [rad/m], each with ``Im k <= 0`` (``Re k > 0`` where real) under
+        ``exp(+i omega t)``, waves ``exp(-i k x)``; root 1 has the larger ``Re k^2``. (With an
+        array K_s, the broadcast shape of omega and K_s, plus (2,).)
 
     Notes
     -----
-    P1 (17) with the sign of its constant term corrected (see
-    :func:`dispersion_coefficients`); the book derives it in the chapter on
-    the equations of motion.
+    The book derives the relation in the chapter on the equations of motion; the sign of the
+    constant term is the one substituting ``w = W exp(-i k x)`` into (16) gives.
     """
     w = _validate.frequency(omega)
     a, b, c = dispersion_coefficients(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, form=form,
@@ -217,21 +228,28 @@ def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", 
 
 
 def phase_speed(omega, belt, *, m=0, sidewall_stiffness=0.0):
-    """Phase speed ``omega / Re k`` of root 1 and root 2 [m/s].
+    r"""Phase speed ``omega / Re k`` of root 1 and root 2 [m/s], P1 Figure 6.
+
+    .. math::
+
+        c_p = \frac{\omega}{\mathrm{Re}\,k}
+
+    Its limits are the speeds of P1 (22) (tension), (18) (bending, corrected: see errata
+    P1-eq18-units) and (19) (shear).
 
     Parameters
     ----------
     omega : array_like
-        Angular frequency [rad/s], ``> 0`` (the limit omega -> 0 of a
-        tensionless belt is 0, of a tensioned one ``sqrt(N/mu)``: evaluate
-        near it, not at it).
+        Angular frequency [rad/s], ``> 0`` (the limit omega -> 0 of a tensionless belt is 0, of a
+        tensioned one ``sqrt(N/mu)``: evaluate near it, not at it).
     belt, m, sidewall_stiffness
         As for :func:`wavenumbers`.
 
     Returns
     -------
     ndarray of float, shape ``omega.shape + (2,)``
-        ``inf`` for a purely evanescent root (``Re k = 0``).
+        The phase speed of root 1 and root 2 [m/s]; ``inf`` for a purely evanescent root
+        (``Re k = 0``).
     """
     w = _validate.frequency(omega, allow_zero=False)
     k = wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness)
@@ -240,7 +258,17 @@ def phase_speed(omega, belt, *, m=0, sidewall_stiffness=0.0):
 
 
 def group_speed(omega, belt, *, m=0, sidewall_stiffness=0.0, sidewall_stiffness_slope=0.0):
-    """Group speed ``1 / Re(dk/d omega)`` of root 1 and root 2 [m/s].
+    r"""Group speed ``1 / Re(dk/d omega)`` of root 1 and root 2 [m/s], P1 (53).
+
+    From the implicit derivative of ``a k^4 + b k^2 + c = 0`` (:func:`dispersion_coefficients`,
+    primes the derivatives in omega):
+
+    .. math::
+
+        \frac{dk}{d\omega} = -\frac{a' k^4 + b' k^2 + c'}{4 a k^3 + 2 b k}, \quad
+        c_g = \frac{1}{\mathrm{Re}\,(dk/d\omega)}
+
+    (``a' = 0``); P1 (53) defines ``c_g = d omega / dk``.
 
     Parameters
     ----------
@@ -249,15 +277,13 @@ def group_speed(omega, belt, *, m=0, sidewall_stiffness=0.0, sidewall_stiffness_
     belt, m, sidewall_stiffness
         As for :func:`wavenumbers`.
     sidewall_stiffness_slope : array_like, optional
-        dK_s/d omega [N m^-2 / (rad/s)] for a frequency-dependent sidewall;
-        0 for a constant K_s.
+        dK_s/d omega [N m^-2 / (rad/s)] for a frequency-dependent sidewall, broadcastable with
+        omega; 0 (default) for a constant K_s.
 
     Returns
     -------
     ndarray of float, shape ``omega.shape + (2,)``
-        From the implicit derivative of ``a k^4 + b k^2 + c = 0``:
-        ``dk/d omega = -(a' k^4 + b' k^2 + c') / (4 a k^3 + 2 b k)``; P1 (53)
-        defines c_g = d omega / dk. ``inf`` where ``Re(dk/d omega) = 0``.
+        The group speed of root 1 and root 2 [m/s]; ``inf`` where ``Re(dk/d omega) = 0``.
     """
     w = _validate.frequency(omega, allow_zero=False)
     k = wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness)
@@ -281,23 +307,31 @@ def group_speed(omega, belt, *, m=0, sidewall_stiffness=0.0, sidewall_stiffness_
 
 
 def rotation_ratio(omega, belt, k):
-    """Bending rotation per displacement, beta / w, of a free wave exp(-i k x).
+    r"""Bending rotation per displacement, beta / w, of a free wave exp(-i k x), P1 (5) and (25).
+
+    With ``-i k w = alpha + beta`` (5) and ``beta / alpha = S_x / (B_x (k^2 - k_cx^2))`` (25, from
+    the rotational equilibrium (4), (6), (7)):
+
+    .. math::
+
+        \frac{\beta}{w} = \frac{-i k S_x}{S_x + B_x k^2 - \omega^2 \rho I}
 
     Parameters
     ----------
     omega : array_like
-        Angular frequency [rad/s].
+        Angular frequency [rad/s], ``>= 0``.
     belt : Belt
-        Belt parameters.
+        The belt (:class:`tyrewave.parameters.Belt`); uses B_x, S_x (with their loss factors)
+        and rho I.
     k : array_like of complex
-        A root of the dispersion relation at ``omega`` [rad/m], broadcastable.
+        A root of the dispersion relation at omega [rad/m] (:func:`wavenumbers`), broadcastable
+        with omega.
 
     Returns
     -------
     ndarray of complex
-        beta / w [rad/m], from the rotational equilibrium P1 (4), (6), (7):
-        ``beta = -i k S w / (S + B k^2 - omega^2 rho I)``. The shear angle is
-        then ``alpha = -i k w - beta`` (P1 (5)).
+        beta / w [rad/m], of the broadcast shape of omega and k. The shear angle is then
+        ``alpha = -i k w - beta`` (P1 (5)).
     """
     w = _validate.frequency(omega)
     B, s, _ = _moduli(belt)
@@ -306,7 +340,16 @@ def rotation_ratio(omega, belt, k):
 
 
 def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
-    """The two waves a line force per width at x = 0 radiates into x > 0, P1 (23)-(34).
+    r"""The two waves a line force per width at x = 0 radiates into x > 0, P1 (23)-(34).
+
+    The velocity amplitudes of P1 (34):
+
+    .. math::
+
+        V_{1,2} = \pm\frac{\omega}{2(S_x + N_x)(k_1^2 - k_2^2)}\,
+        \frac{1}{k_p}\left[(k_p^2 - k_{cx}^2) + \frac{S_x}{B_x}\right]
+
+    (written with 1/S_x so that a belt rigid in shear is exact).
 
     Parameters
     ----------
@@ -319,9 +362,9 @@ def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminat
         Root 1 and root 2 [rad/m].
     V : ndarray of complex, shape ``omega.shape + (2,)``
         Velocity amplitude of each wave at x = 0 per unit line force per width
-        [m s^-1 / (N m^-1)], so that the velocity at x is
-        ``sum_p V_p exp(-i k_p |x|)`` (P1 (34)) under ``exp(+i omega t)``. The
-        bending rotation of wave p is ``rotation_ratio(omega, belt, k_p) V_p / (i omega)``.
+        [m s^-1 / (N m^-1)], so that the velocity at x is ``sum_p V_p exp(-i k_p |x|)`` (P1 (34))
+        under ``exp(+i omega t)``. The bending rotation of wave p is
+        ``rotation_ratio(omega, belt, k_p) V_p / (i omega)``.
     """
     w = _validate.frequency(omega)
     k = wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, form=form, y_rotary_inertia=y_rotary_inertia)
@@ -337,40 +380,42 @@ def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminat
 
 
 def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
-    """Velocity at x per line force per width at x = 0, P1 (34).
+    r"""Velocity at x per line force per width at x = 0, P1 (34) [m s^-1 / (N m^-1)].
+
+    .. math::
+
+        \frac{\dot w(x)}{F} = \frac{\omega}{2(S_x + N_x)(k_1^2 - k_2^2)} \sum_{p=1,2} \frac{\pm 1}{k_p}
+        \left[(k_p^2 - k_{cx}^2) + \frac{S_x}{B_x}\right] e^{-i k_p |x|}
+
+    (+ for root 1, - for root 2), written with 1/S_x so that ``S_x = inf`` is exact.
 
     Parameters
     ----------
     omega : array_like
         Angular frequency [rad/s], ``>= 0``.
     belt : Belt
-        Belt parameters.
+        The belt (:class:`tyrewave.parameters.Belt`), e.g. ``TABLE_1``.
     x : array_like
-        Distance from the line force [m], broadcastable with ``omega``; the
-        response is symmetric, ``|x|`` is used.
+        Distance from the line force [m], finite, broadcastable with omega; the response is
+        symmetric, ``|x|`` is used.
     m, sidewall_stiffness, form, y_rotary_inertia
-        As for :func:`wavenumbers`; mode m > 0 is the belt on its modal
-        foundation (for a point force, see :func:`tyrewave.crossbelt.modal_mobility`).
+        As for :func:`wavenumbers`; mode m > 0 is the belt on its modal foundation (for a point
+        force, see :func:`tyrewave.crossbelt.modal_mobility`).
 
     Returns
     -------
     ndarray of complex
-        Mobility per width [m s^-1 / (N m^-1)] of the broadcast shape of
-        ``omega`` and ``x``, under ``exp(+i omega t)``::
-
-            Y = omega / (2 (S + N)(k1^2 - k2^2)) *
-                sum_p (+-) (1/k_p) [(k_p^2 - k_c^2) + S/B] exp(-i k_p |x|)
-
-        written with 1/S so that ``S = inf`` is exact. At ``omega = 0`` the
-        static limit: 0 on a sidewall foundation, ``1 / (2 sqrt(N mu))``
-        (the string) on a tensioned belt, ``inf`` otherwise.
+        Mobility per width [m s^-1 / (N m^-1)] of the broadcast shape of omega and x, under
+        ``exp(+i omega t)``. At ``omega = 0`` the static limit: 0 on a foundation (sidewalls or
+        a mode m > 0), ``1 / (2 sqrt(N mu))`` (the string) on a tensioned belt, ``inf``
+        otherwise.
 
     Notes
     -----
-    P1 (34) as printed, re-derived from (23)-(33) in the book. Each wave obeys
-    (24)-(25), ``S alpha_p = B (k_p^2 - k_c^2) beta_p``; P1 (30) is their sum
-    at x = 0, where ``sum_p beta_p = 0`` by (28), so its missing ``k_c^2``
-    term is zero there and (30) is right as printed.
+    P1 (34) as printed, re-derived from (23)-(33) in the book. Each wave obeys (24)-(25),
+    ``S alpha_p = B (k_p^2 - k_c^2) beta_p``; P1 (30) is their sum at x = 0, where
+    ``sum_p beta_p = 0`` by (28), so its missing ``k_c^2`` term is zero there and (30) is right
+    as printed.
     """
     w = _validate.frequency(omega)
     xx = np.abs(_validate.position(x))
@@ -391,7 +436,12 @@ def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="elim
 
 
 def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
-    """Input mobility per width of a line force on the belt, P1 (34) at x = 0.
+    r"""Input mobility per width of a line force on the belt, P1 (34) at x = 0 [m s^-1 / (N m^-1)].
+
+    .. math::
+
+        Y = \frac{\omega}{2(S_x + N_x)(k_1^2 - k_2^2)} \left\{\frac{(k_1^2 - k_{cx}^2) + S_x/B_x}{k_1}
+        - \frac{(k_2^2 - k_{cx}^2) + S_x/B_x}{k_2}\right\}
 
     Parameters
     ----------
@@ -402,22 +452,36 @@ def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated
 
     Returns
     -------
-    ndarray of complex, shape of ``omega``
-        [m s^-1 / (N m^-1)], under ``exp(+i omega t)``; ``Re Y >= 0`` for a
-        passive belt. See :func:`transfer_mobility`.
+    ndarray of complex, shape of omega
+        Y [m s^-1 / (N m^-1)], under ``exp(+i omega t)``; ``Re Y >= 0`` for a passive belt. The
+        static limit at omega = 0 as for :func:`transfer_mobility`.
     """
     return transfer_mobility(omega, belt, 0.0, m=m, sidewall_stiffness=sidewall_stiffness, form=form,
                              y_rotary_inertia=y_rotary_inertia)
 
 
 def string_mobility(omega, belt):
-    """Asymptote of an infinite tensioned string, P1 (35): ``k_t / (2 omega mu)``.
+    r"""Input mobility of an infinite tensioned string, P1 (35), corrected: see errata P1-eq35-symbol.
+
+    .. math::
+
+        \frac{\dot w}{F} = \frac{k_{tx}}{2\omega\mu_x} = \frac{1}{2\sqrt{N_x\mu_x}}
+
+    The low-frequency asymptote of :func:`input_mobility`; P1 (35) prints ``k_rx`` where the
+    tension wavenumber k_tx of (11) is meant.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``>= 0``.
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`), with tension N_x ``> 0`` [N/m]
+        (``ValueError`` otherwise); uses N_x with its loss factor and mu_x.
 
     Returns
     -------
-    ndarray of complex
-        ``1 / (2 sqrt(N mu))`` [m s^-1 / (N m^-1)], broadcast to omega's shape.
-        P1 (35) prints ``k_rx``; the tension wavenumber k_tx is meant.
+    ndarray of complex, shape of omega
+        ``1 / (2 sqrt(N_x mu_x))`` [m s^-1 / (N m^-1)].
     """
     w = _validate.frequency(omega)
     if belt.tension == 0:
@@ -427,12 +491,25 @@ def string_mobility(omega, belt):
 
 
 def bending_mobility(omega, belt):
-    """Asymptote of an infinite Euler beam, P1 (36): ``k_b (1 - i) / (4 omega mu)``.
+    r"""Input mobility of an infinite Euler beam, P1 (36).
+
+    .. math::
+
+        \frac{\dot w}{F} = \frac{k_{bx}}{4\omega\mu_x}(1 - i)
+
+    The mid-frequency asymptote of :func:`input_mobility`, with k_bx of (12).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``> 0``.
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`); uses B_x with its loss factor and mu_x.
 
     Returns
     -------
-    ndarray of complex
-        [m s^-1 / (N m^-1)]; omega must be > 0.
+    ndarray of complex, shape of omega
+        [m s^-1 / (N m^-1)], under ``exp(+i omega t)`` (phase -45 deg for a lossless beam).
     """
     w = _validate.frequency(omega, allow_zero=False)
     k_b = characteristic_wavenumbers(w, belt).bending
@@ -440,12 +517,26 @@ def bending_mobility(omega, belt):
 
 
 def shear_mobility(omega, belt):
-    """Asymptote of an infinite shear beam, P1 (37): ``k_s / (2 omega mu)``.
+    r"""Input mobility of an infinite shear beam, P1 (37).
+
+    .. math::
+
+        \frac{\dot w}{F} = \frac{k_{sx}}{2\omega\mu_x} = \frac{1}{2\sqrt{S_x\mu_x}}
+
+    The high-frequency asymptote of :func:`input_mobility`, with k_sx of (13).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``>= 0``.
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`), with a finite shear stiffness S_x [N/m]
+        (``ValueError`` for ``S_x = inf``); uses S_x with its loss factor and mu_x.
 
     Returns
     -------
-    ndarray of complex
-        ``1 / (2 sqrt(S mu))`` [m s^-1 / (N m^-1)], broadcast to omega's shape.
+    ndarray of complex, shape of omega
+        ``1 / (2 sqrt(S_x mu_x))`` [m s^-1 / (N m^-1)].
     """
     w = _validate.frequency(omega)
     if np.isinf(belt.shear_stiffness):
@@ -455,15 +546,27 @@ def shear_mobility(omega, belt):
 
 
 def crossover_frequencies(belt):
-    """Frequencies [Hz] where the lossless characteristic wavenumbers meet.
+    r"""Frequencies [Hz] where the lossless characteristic wavenumbers P1 (11)-(13) meet.
+
+    .. math::
+
+        f_{tb} = \frac{N_x}{2\pi\sqrt{\mu_x B_x}}\ (k_{tx} = k_{bx}), \quad
+        f_{bs} = \frac{S_x}{2\pi\sqrt{\mu_x B_x}}\ (k_{bx} = k_{sx})
+
+    Below the first the belt behaves as a string, above the second as a shear beam (P1 sections
+    2.2-3, the asymptotes (35)-(37)); the paper's own placings of these ends disagree, errata
+    P1-regime-boundaries-inconsistent.
+
+    Parameters
+    ----------
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`); uses the real N_x, S_x, B_x and mu_x.
 
     Returns
     -------
-    dict
-        ``"tension-bending"``: k_t = k_b at omega = N / sqrt(mu B);
-        ``"bending-shear"``: k_b = k_s at omega = S / sqrt(mu B).
-        Below the first the belt behaves as a string, above the second as a
-        shear beam (P1 sections 2.2-3, eqs (35)-(37)).
+    dict of str to float
+        ``"tension-bending"``: f_tb [Hz] (0 for a tensionless belt); ``"bending-shear"``: f_bs
+        [Hz] (inf for a belt rigid in shear).
     """
     root = np.sqrt(belt.mass_per_area * belt.bending_stiffness)
     return {
@@ -473,14 +576,27 @@ def crossover_frequencies(belt):
 
 
 def rotational_cut_on(belt):
-    """Cut-on frequency of the rotational wave (root 2), [Hz].
+    r"""Cut-on frequency of the rotational wave (root 2) [Hz], P1 (17), corrected: see errata P1-eq17-sign.
+
+    Where the constant term of (17) vanishes, ``k_bx^4 = k_sx^2 k_cx^2`` (lossless, no sidewall;
+    independent of the tension):
+
+    .. math::
+
+        f_c = \frac{1}{2\pi}\sqrt{\frac{S_x}{\rho I}}
+
+    P1 Figure 4 and section 2.2 print 1.5 kHz; errata P1-fig4-cut-on.
+
+    Parameters
+    ----------
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`); uses the real S_x and rho I.
 
     Returns
     -------
     float
-        Where the constant term of P1 (17) vanishes, ``k_b^4 = k_s^2 k_c^2``:
-        ``omega = sqrt(S / rho I)`` (lossless, no sidewall; independent of the
-        tension). ``inf`` without shear flexibility or rotary inertia.
+        f_c [Hz]; ``inf`` without shear flexibility (``S_x = inf``) or rotary inertia
+        (``rho I = 0``).
     """
     if belt.rotary_inertia == 0 or np.isinf(belt.shear_stiffness):
         return np.inf

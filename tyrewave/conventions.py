@@ -52,13 +52,30 @@ def complex_modulus(modulus, loss_factor):
 
 
 def beam_moduli(bending, shear, tension, bending_loss, shear_loss, tension_loss):
-    """Complex bending stiffness, shear compliance and tension of a beam (P1 Appendix A).
+    r"""Complex bending stiffness, shear compliance and tension of a beam, P1 Appendix A.
+
+    .. math::
+
+        B = B_0(1 + i\eta_1), \quad s = \frac{1}{S_0(1 + i\eta_2)}, \quad N = N_0(1 + i\eta_3)
+
+    The shear enters as a compliance so that a beam rigid in shear (``S_0 = inf``) is exact.
+
+    Parameters
+    ----------
+    bending : float
+        Bending stiffness B_0 [N m] (per width for the belt).
+    shear : float
+        Shear stiffness S_0 [N/m], ``> 0``; ``inf`` for a beam rigid in shear.
+    tension : float
+        Tension N_0 [N/m].
+    bending_loss, shear_loss, tension_loss : float
+        Loss factors eta_1, eta_2, eta_3 [-], ``>= 0``.
 
     Returns
     -------
     B, s, N : complex
-        ``B (1 + i eta_1)``, ``1 / (S (1 + i eta_2))`` (0 for ``S = inf``, a beam
-        rigid in shear) and ``N (1 + i eta_3)``.
+        ``B_0 (1 + i eta_1)`` [N m], ``1 / (S_0 (1 + i eta_2))`` [m/N] (0 for ``S_0 = inf``) and
+        ``N_0 (1 + i eta_3)`` [N/m], under ``exp(+i omega t)``.
     """
     s = 0.0 if np.isinf(shear) else 1.0 / complex_modulus(shear, shear_loss)
     return complex_modulus(bending, bending_loss), s, complex_modulus(tension, tension_loss)

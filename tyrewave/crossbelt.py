@@ -58,10 +58,29 @@ __all__ = [
 
 @_validate.keyword_only("m", ("y", "m", "belt"))
 def mode_shape(y, belt, *, m):
-    """Cross-belt shape of mode m at y [m] (y = 0 on the midline), P1 (42).
+    r"""Cross-belt shape of mode m at y, P1 (42).
 
-    ``cos(m pi y / b)`` for even m, ``sin(m pi y / b)`` for odd m; |shape| = 1 at
-    the edges y = +-b/2 for every m. y must lie in [-b/2, b/2].
+    .. math::
+
+        \psi_m(y) = \cos\frac{m\pi y}{b}\ (m\ \text{even}), \quad \sin\frac{m\pi y}{b}\ (m\ \text{odd})
+
+    with y = 0 on the midline; ``|psi_m| = 1`` at the edges y = +-b/2 for every m.
+
+    Parameters
+    ----------
+    y : array_like
+        Position across the belt from its midline [m], finite and in [-b/2, b/2]
+        (``ValueError`` otherwise).
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`), of width b [m].
+    m : int
+        Number of half-wavelengths across the width, an integer ``>= 0``: even m a cosine,
+        odd m a sine (the old positional call ``mode_shape(y, m, belt)`` warns).
+
+    Returns
+    -------
+    ndarray of float, shape of y
+        The mode shape [-].
     """
     m = _validate.mode_order(m)
     y = np.asarray(y, dtype=float)
@@ -73,10 +92,26 @@ def mode_shape(y, belt, *, m):
 
 @_validate.keyword_only("m", ("m",))
 def modal_force(*, m):
-    """Modal line force of mode m per unit point force on the midline, P1 (49): b P_m / F_0.
+    r"""Modal line force of mode m per unit point force on the midline, P1 (49): ``b P_m / F_0``.
 
-    1 for m = 0 and 2 for even m > 0 (the mode's norm is b/2 instead of b); 0 for
-    odd m, whose sine shape vanishes on the midline.
+    .. math::
+
+        P_0 = \frac{F_0}{b}, \quad P_m = \frac{2F_0}{b}\ (m > 0\ \text{even}), \quad P_m = 0\ (m\ \text{odd})
+
+    The projection of the point force ``F_0 delta(x) delta(y)`` on the modes (42); P1 (48) prints
+    an extra 1/b, corrected: see errata P1-eq48-prefactor. The mode's norm is b/2 instead of b
+    for m > 0; an odd mode's sine shape vanishes on the midline.
+
+    Parameters
+    ----------
+    m : int
+        Cross-belt mode order, an integer ``>= 0`` (keyword; the old positional call
+        ``modal_force(m)`` warns).
+
+    Returns
+    -------
+    float
+        ``b P_m / F_0`` [-]: 1 for m = 0, 2 for even m > 0, 0 for odd m.
     """
     m = _validate.mode_order(m)
     return 1.0 if m == 0 else (2.0 if m % 2 == 0 else 0.0)
@@ -84,14 +119,36 @@ def modal_force(*, m):
 
 @_validate.keyword_only("m", ("belt", "m"))
 def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False, f_max=2.0e4):
-    """Frequencies [Hz] where a lossless root of mode m passes through k = 0, ascending.
+    """Frequencies [Hz] where a lossless root of mode m passes through k = 0, P1 (44), ascending.
 
-    Found from the dispersion relation itself: the frequencies at which its
-    constant term (the product of the two roots k^2) changes sign, bracketed on
-    a fine axis and refined with scipy.optimize.brentq. For m > 0 the first is
-    the cut-on of the mode (root 1 starts to propagate) and the second the cut-on
-    of its rotational wave (root 2); for m = 0 without sidewall root 1 propagates
-    from 0 Hz and the only one is the rotational cut-on.
+    Found from the dispersion relation itself (:func:`tyrewave.belt.dispersion_coefficients`):
+    the frequencies at which its constant term c (the product of the two roots k^2, times a)
+    changes sign, bracketed on a logarithmic axis of 4000 points from 0.1 Hz to ``f_max`` and
+    refined with scipy.optimize.brentq. For m > 0 the first is the cut-on of the mode (root 1
+    starts to propagate) and the second the cut-on of its rotational wave (root 2); for m = 0
+    without sidewall root 1 propagates from 0 Hz and the only one is the rotational cut-on.
+
+    Parameters
+    ----------
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`); its loss factors are set to 0
+        (:meth:`~tyrewave.parameters.Belt.lossless`).
+    m : int
+        Cross-belt mode order, an integer ``>= 0`` (keyword; the old positional call
+        ``cut_on_frequencies(belt, m)`` warns).
+    sidewall_stiffness : float, optional
+        K_s of one sidewall [N/m^2], a scalar; its real part is used (lossless). 0 by default.
+    form : {"eliminated", "paper"}, optional
+        As for :func:`tyrewave.belt.dispersion_coefficients`.
+    y_rotary_inertia : bool, optional
+        Keep the term ``-rho I_y k_sy^2`` of mu' in P1 (39); False by default.
+    f_max : float, optional
+        Upper end of the search [Hz], ``> 0.1``; 20 kHz by default.
+
+    Returns
+    -------
+    ndarray of float, shape ``(n,)``
+        The n sign changes in (0.1 Hz, f_max) [Hz], ascending; empty if there is none.
     """
     lossless = belt.lossless()
     ks = float(np.real(sidewall_stiffness))
@@ -141,15 +198,35 @@ def _factored(kwargs):
 
 @_validate.keyword_only("m", ("belt", "m"))
 def cut_on_frequency(belt, *, m, **kwargs):
-    """Cut-on frequency of mode m [Hz]: where its lossless root 1 passes through k = 0.
+    r"""Cut-on frequency of mode m [Hz]: where its lossless root 1 passes through k = 0, P1 (44).
 
-    0 for m = 0 without a sidewall (the tension wave propagates from 0 Hz); with a
-    sidewall, the belt/sidewall resonance. In the (default) eliminated form it is the
-    first zero of the mode's factor of the constant term (see :func:`_mode_factor_zeros`),
-    which for a high mode on a narrow belt lies above the rotational cut-on; with
-    ``form="paper"`` or ``y_rotary_inertia`` the first zero of the constant term
-    (:func:`cut_on_frequencies`).
-    Keyword arguments as for :func:`cut_on_frequencies`.
+    0 for m = 0 without a sidewall (the tension wave propagates from 0 Hz); with a sidewall, the
+    belt/sidewall resonance. In the (default) eliminated form the constant term of the
+    dispersion relation factors as
+
+    .. math::
+
+        c = \left(1 - \frac{\omega^2\rho I}{S_x}\right)\frac{K_m(\omega) - \omega^2\mu_x}{B_x}
+
+    and the cut-on is the first zero of the mode's factor ``K_m - omega^2 mu_x``, which for a
+    high mode on a narrow belt lies above the rotational cut-on; with ``form="paper"`` or
+    ``y_rotary_inertia`` it is the first zero of c (:func:`cut_on_frequencies`).
+
+    Parameters
+    ----------
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`), made lossless.
+    m : int
+        Cross-belt mode order, an integer ``>= 0`` (keyword; the old positional call
+        ``cut_on_frequency(belt, m)`` warns).
+    **kwargs
+        ``sidewall_stiffness``, ``form``, ``y_rotary_inertia`` and ``f_max``, as for
+        :func:`cut_on_frequencies`.
+
+    Returns
+    -------
+    float
+        The cut-on frequency [Hz]; NaN if none lies below ``f_max``.
     """
     m = _validate.mode_order(m)
     if m == 0 and not np.any(np.real(kwargs.get("sidewall_stiffness", 0.0))):
@@ -160,11 +237,30 @@ def cut_on_frequency(belt, *, m, **kwargs):
 
 @_validate.keyword_only("m", ("belt", "m"))
 def rotational_cut_on_frequency(belt, *, m, **kwargs):
-    """Cut-on frequency of the rotational wave (root 2) of mode m [Hz]; see :func:`cut_on_frequencies`.
+    r"""Cut-on frequency of the rotational wave (root 2) of mode m [Hz], P1 (44).
 
-    In the eliminated form ``sqrt(S / rho I)`` for every m (the other factor of the
-    constant term); with ``form="paper"`` or ``y_rotary_inertia`` the second zero of the
-    constant term (NaN where it only touches zero).
+    In the eliminated form (the default) it is the zero of the other factor of the constant term
+    (see :func:`cut_on_frequency`), the same for every m:
+
+    .. math::
+
+        f_c = \frac{1}{2\pi}\sqrt{\frac{S_x}{\rho I}}
+
+    (:func:`tyrewave.belt.rotational_cut_on`; P1 prints 1.5 kHz, errata P1-fig4-cut-on). With
+    ``form="paper"`` or ``y_rotary_inertia`` it is the second zero of the constant term of
+    :func:`cut_on_frequencies` (the first for m = 0 without a sidewall).
+
+    Parameters
+    ----------
+    belt, m, **kwargs
+        As for :func:`cut_on_frequency` (m an integer ``>= 0``, keyword; the old positional
+        call ``rotational_cut_on_frequency(belt, m)`` warns).
+
+    Returns
+    -------
+    float
+        The rotational cut-on [Hz]; ``inf`` without shear flexibility or rotary inertia (eliminated
+        form); NaN where the constant term only touches zero.
     """
     m = _validate.mode_order(m)
     if _factored(kwargs):
@@ -176,15 +272,36 @@ def rotational_cut_on_frequency(belt, *, m, **kwargs):
 
 @_validate.keyword_only("m", ("belt", "m"))
 def cut_on_frequency_formula(belt, *, m):
-    """Cut-on frequency of mode m [Hz] in closed form: P1 (44), lossless, no sidewall.
+    r"""Cut-on frequency of mode m [Hz] in closed form: P1 (39)-(40) and (44), lossless, no sidewall.
 
-    With ``form="paper"`` and no sidewall, k = 0 is a root of (44) when
-    ``mu' omega^2 = B'_y k_y^4 + T'_y k_y^2``, a quadratic in omega^2:
+    k = 0 is a root of (44) without sidewall (its l_y is the width b, errata
+    P1-eq44-sidewall-sign) when ``mu' omega^2 = B'_y k_y^4 + T'_y k_y^2``, with the final term of
+    mu' (39) dropped as in the paper: a quadratic in omega^2,
 
-        (mu rho I_x / S_x) omega^4 - (mu + k_y^2 (B_y mu / S_y + rho I_y (1 + phi_y))) omega^2
-            + B'_y k_y^4 + N_y k_y^2 = 0,
+    .. math::
 
-    whose smaller root is the cut-on (the larger is near the rotational cut-on).
+        \frac{\mu_x\rho I_x}{S_x}\omega^4
+        - \left(\mu_x + k_y^2\left(\frac{B_y\mu_x}{S_y} + \rho I_y(1 + \phi_y)\right)\right)\omega^2
+        + B'_y k_y^4 + N_y k_y^2 = 0,
+
+    whose smaller root is the cut-on (the larger is near the rotational cut-on); ``k_y = m pi / b``,
+    ``phi_y = N_y / S_y``, ``B'_y = B_y (1 + phi_y)``. This is the ``form="paper"`` relation; the
+    package's default (:func:`cut_on_frequency`) differs from it by the terms of errata
+    P1-eq10-foundation.
+
+    Parameters
+    ----------
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`); uses the real x and y moduli, mu_x, rho I_x,
+        rho I_y and b (loss factors ignored).
+    m : int
+        Cross-belt mode order, an integer ``>= 0`` (keyword; the old positional call
+        ``cut_on_frequency_formula(belt, m)`` warns).
+
+    Returns
+    -------
+    float
+        The cut-on frequency [Hz] (0 for m = 0).
     """
     m = _validate.mode_order(m)
     b = belt
@@ -201,15 +318,37 @@ def cut_on_frequency_formula(belt, *, m):
 
 @_validate.keyword_only("m", ("omega", "belt", "m", "x"))
 def modal_mobility(omega, belt, x=0.0, *, m, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
-    """Modal mobility per width of mode m for a point force on the midline, P1 (47)-(49).
+    r"""Modal mobility per width of mode m for a point force on the midline, P1 (47)-(49).
+
+    The mode's modal force (49) times its line-force mobility, P1 (34) with the roots of mode m
+    (the substitution of k_mx for k_x of P1 section 4):
+
+    .. math::
+
+        \frac{b\,\dot w_m(x)}{F_0} = \frac{b P_m}{F_0}\, Y_m(x)
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``>= 0``.
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`); mode m is the one-dimensional belt on
+        the foundation K_m (:func:`tyrewave.foundation.modal_stiffness`).
+    x : array_like, optional
+        Distance along the midline from the force [m], finite, broadcastable with omega; 0 (the
+        input mobility) by default.
+    m : int
+        Cross-belt mode order, an integer ``>= 0`` (keyword; the old positional call
+        ``modal_mobility(omega, belt, m, x)`` warns).
+    sidewall_stiffness, form, y_rotary_inertia
+        As for :func:`tyrewave.belt.wavenumbers`.
 
     Returns
     -------
     ndarray of complex
-        ``b w_dot_m(x) / F_0`` [m s^-1 / (N m^-1)]: the mode's modal force (49)
-        times the mode's line-force mobility, P1 (34) with the roots of mode m.
-        For m = 0 it is the one-dimensional input (x = 0) or transfer mobility;
-        for even m > 0 it tends to twice that above the mode's cut-on.
+        ``b w_dot_m(x) / F_0`` [m s^-1 / (N m^-1)], of the broadcast shape of omega and x, under
+        ``exp(+i omega t)``. For m = 0 it is the one-dimensional input (x = 0) or transfer
+        mobility; for even m > 0 it tends to twice that above the mode's cut-on; 0 for odd m.
     """
     Y = _belt.transfer_mobility(omega, belt, x, m=m, sidewall_stiffness=sidewall_stiffness, form=form,
                                 y_rotary_inertia=y_rotary_inertia)
@@ -218,12 +357,24 @@ def modal_mobility(omega, belt, x=0.0, *, m, sidewall_stiffness=0.0, form="elimi
 
 @_validate.keyword_only("m_max", ("omega", "belt", "m_max", "x"))
 def point_mobility_terms(omega, belt, x=0.0, *, m_max, sidewall_stiffness=0.0, form="eliminated"):
-    """The terms of the point mobility at (x, 0) of a point force at (0, 0), m = 0, 2, ..., m_max.
+    """The terms of the point mobility at (x, 0) of a point force at (0, 0), m = 0, 2, ..., m_max, P1 (42), (47)-(49).
+
+    Term m is :func:`modal_mobility` divided by the width, ``w_dot_m(x) / F_0``; odd modes vanish
+    on the midline and are left out.
+
+    Parameters
+    ----------
+    omega, belt, x, sidewall_stiffness, form
+        As for :func:`point_mobility` (omega [rad/s] ``>= 0``, x [m] on the midline, 0 by
+        default).
+    m_max : int
+        Highest mode order, an integer ``>= 0`` (an odd m_max is lowered by one; keyword, the old
+        positional call ``point_mobility_terms(omega, belt, m_max, x)`` warns).
 
     Returns
     -------
-    ndarray of complex, shape ``(n_modes,) + broadcast shape``
-        Term m is ``modal_mobility(m) / b`` [m s^-1 / N]; odd modes vanish on the midline.
+    ndarray of complex, shape ``(m_max // 2 + 1,) + broadcast shape of omega and x``
+        Term m [m s^-1 / N], in the order m = 0, 2, 4, ...
     """
     if _validate.mode_order(m_max) % 2:
         m_max -= 1
@@ -234,30 +385,39 @@ def point_mobility_terms(omega, belt, x=0.0, *, m_max, sidewall_stiffness=0.0, f
 
 
 def point_mobility(omega, belt, x=0.0, *, m_max=40, sidewall_stiffness=0.0, form="eliminated", tail=True):
-    """Mobility of the belt to a point force on its midline, the sum over modes, P1 section 4.
+    r"""Mobility of the belt to a point force on its midline, the sum over modes, P1 section 4, (42) and (47)-(49).
+
+    .. math::
+
+        \frac{\dot w(x, 0)}{F_0} = \frac{1}{b}\sum_{m = 0, 2, 4, \dots}^{m_{max}} \frac{b\,\dot w_m(x)}{F_0}
+        \ (+\ \text{tail})
 
     Parameters
     ----------
     omega : array_like
-        Angular frequency [rad/s].
+        Angular frequency [rad/s], ``>= 0``.
     belt : Belt
-    x : array_like
-        Distance along the midline from the force [m].
-    m_max : int
-        Highest mode order summed (even modes only: odd modes vanish on the midline).
-    tail : bool
-        Add the sum of the modes above m_max from their asymptote. A mode of high
-        order is far below its cut-on (the cut-ons grow with m): a stiffness-controlled,
-        evanescent local deformation of the belt on the foundation B'_y k_y^4, whose
-        input mobility falls as k_y^-2, so the terms fall as A / m^2 and the
-        neglected tail is ``A / (2 (m_max + 1))`` with ``A = term(m_max) m_max^2``.
-        Only meaningful at x = 0 (away from the force the terms fall off
-        exponentially and the tail is negligible; it is then left out).
+        The belt (:class:`tyrewave.parameters.Belt`), of width b; its even modes are summed.
+    x : array_like, optional
+        Distance along the midline from the force [m], broadcastable with omega; 0 by default.
+    m_max : int, optional
+        Highest mode order summed, an integer ``>= 0`` (even modes only: odd modes vanish on the
+        midline); 40 by default.
+    sidewall_stiffness, form
+        As for :func:`tyrewave.belt.wavenumbers`.
+    tail : bool, optional
+        Add the sum of the modes above m_max from their asymptote (True by default). A mode of
+        high order is far below its cut-on (the cut-ons grow with m): a stiffness-controlled,
+        evanescent local deformation of the belt on the foundation B'_y k_y^4, whose input
+        mobility falls as k_y^-2, so the terms fall as A / m^2 and the neglected tail is
+        ``A / (2 (m_max + 1))`` with ``A = term(m_max) m_max^2``. Only meaningful at x = 0 (away
+        from the force the terms fall off exponentially and the tail is negligible; it is then
+        left out).
 
     Returns
     -------
     ndarray of complex
-        ``w_dot(x, 0) / F_0`` [m s^-1 / N].
+        ``w_dot(x, 0) / F_0`` [m s^-1 / N], of the broadcast shape of omega and x.
     """
     terms = point_mobility_terms(omega, belt, x, m_max=m_max, sidewall_stiffness=sidewall_stiffness, form=form)
     total = terms.sum(axis=0)

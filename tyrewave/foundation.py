@@ -53,19 +53,24 @@ def cross_moduli(belt):
 
 @_validate.keyword_only("m", ("m", "belt"))
 def cross_wavenumber(belt, *, m):
-    """Cross-belt wavenumber of mode m, P1 (44).
+    r"""Cross-belt wavenumber of mode m, P1 (42), (44) (its l_y is the width b: errata P1-eq44-sidewall-sign).
+
+    .. math::
+
+        k_y = \frac{m\pi}{b}
 
     Parameters
     ----------
     belt : Belt
-        Uses the width b [m].
+        The belt (:class:`tyrewave.parameters.Belt`); uses the width b [m].
     m : int
-        Cross-belt mode order, ``>= 0`` (the old positional call ``cross_wavenumber(m, belt)`` warns).
+        Cross-belt mode order, an integer ``>= 0`` (the old positional call
+        ``cross_wavenumber(m, belt)`` warns).
 
     Returns
     -------
     float
-        ``k_y = m pi / b`` [rad/m].
+        k_y [rad/m].
     """
     m = _validate.mode_order(m)
     return m * np.pi / belt.width
@@ -73,26 +78,32 @@ def cross_wavenumber(belt, *, m):
 
 @_validate.keyword_only("m", ("m", "belt", "sidewall_stiffness"))
 def sidewall_modal_stiffness(belt, sidewall_stiffness, *, m):
-    """Modal stiffness per area of both sidewalls for mode m, P1 (45)-(46).
+    r"""Modal stiffness per area of both sidewalls for mode m, P1 (45)-(46), corrected: errata P1-eq44-sidewall-sign.
 
-    Both edges move with the mode's edge amplitude, so the sidewalls' line
-    stiffness K_s projects onto mode m as ``2 K_s / b`` (m = 0) or ``4 K_s / b``
-    (m > 0, the mode's norm being b/2 instead of b).
+    Both edges move with the mode's edge amplitude (``|psi_m(+-b/2)| = 1``), so the sidewalls' line
+    stiffness K_s projects onto mode m as
+
+    .. math::
+
+        K_{s,m} = \frac{2K_s}{b}\ (m = 0), \quad \frac{4K_s}{b}\ (m > 0),
+
+    the mode's norm being b/2 instead of b for m > 0; for m = 0 it is the ``i omega Z_s / b`` of
+    P1 (9)-(10). It enters (44) with a plus sign: the sidewalls push back on the belt.
 
     Parameters
     ----------
     belt : Belt
-        Uses the width b [m].
+        The belt (:class:`tyrewave.parameters.Belt`); uses the width b [m].
     sidewall_stiffness : array_like
-        K_s of one sidewall [N/m^2].
+        K_s of one sidewall [N/m^2], finite with ``Im K_s >= 0`` (passive).
     m : int
-        Cross-belt mode order, ``>= 0`` (the old positional call
+        Cross-belt mode order, an integer ``>= 0`` (the old positional call
         ``sidewall_modal_stiffness(m, belt, K_s)`` warns).
 
     Returns
     -------
-    ndarray of complex
-        ``2 K_s / b`` or ``4 K_s / b`` [N/m^3].
+    ndarray of complex, shape of sidewall_stiffness
+        K_s,m [N/m^3].
     """
     m = _validate.mode_order(m)
     ks = _validate.sidewall_stiffness(sidewall_stiffness)
@@ -101,29 +112,42 @@ def sidewall_modal_stiffness(belt, sidewall_stiffness, *, m):
 
 @_validate.keyword_only("m", ("omega", "belt", "m"))
 def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=False):
-    """Foundation stiffness per area that mode m puts under the belt, and its slope.
+    r"""Foundation stiffness per area that mode m puts under the belt, and its slope, P1 (39)-(40) and (44).
+
+    Moved to the left of (44), with the sign of errata P1-eq44-sidewall-sign:
+
+    .. math::
+
+        K_m(\omega) = B'_y k_y^4 + T'_y k_y^2 + K_{s,m}, \quad B'_y = B_y(1 + \phi_y), \quad
+        T'_y = N_y - B_y\left(k_{sy}^2 + k_{cy}^2(1 + \phi_y)\right)
+
+    with ``k_y = m pi / b``, ``phi_y = N_y / S_y``, ``k_sy^2 = omega^2 mu_x / S_y``,
+    ``k_cy^2 = omega^2 rho I_y / B_y`` (40) and the sidewalls' :func:`sidewall_modal_stiffness`.
+    For m = 0 only the sidewalls remain, ``2 K_s / b`` of P1 (9).
 
     Parameters
     ----------
     omega : array_like
         Angular frequency [rad/s], ``>= 0``.
     belt : Belt
-        Uses the cross-belt fields ``bending_stiffness_y``, ``shear_stiffness_y``,
-        ``tension_y``, ``rotary_inertia_y`` and the width.
+        The belt (:class:`tyrewave.parameters.Belt`); uses the cross-belt fields
+        ``bending_stiffness_y``, ``shear_stiffness_y``, ``tension_y``, ``rotary_inertia_y`` with
+        the belt's loss factors, mu_x and the width.
     m : int
-        Cross-belt mode order, ``>= 0`` (the old positional call
+        Cross-belt mode order, an integer ``>= 0`` (the old positional call
         ``modal_stiffness(omega, belt, m)`` warns).
-    sidewall_stiffness : array_like
-        K_s of one sidewall [N/m^2], broadcastable with omega.
-    y_rotary_inertia : bool
-        Keep the term ``-rho I_y k_sy^2`` of mu' in P1 (39) that the paper drops.
+    sidewall_stiffness : array_like, optional
+        K_s of one sidewall [N/m^2], finite with ``Im K_s >= 0``, broadcastable with omega; 0 by
+        default.
+    y_rotary_inertia : bool, optional
+        Keep the term ``-rho I_y k_sy^2`` of mu' in P1 (39) that the paper drops (it adds
+        ``rho I_y mu_x omega^4 / S_y`` to K_m); False by default.
 
     Returns
     -------
     K, dK_domega : ndarray of complex
-        ``B'_y k_y^4 + T'_y k_y^2 + K_sidewall,m`` [N/m^3] (plus
-        ``rho I_y k_sy^2 omega^2`` with ``y_rotary_inertia``) and its derivative
-        in omega at constant K_s [N/m^3 / (rad/s)].
+        K_m [N/m^3] and its derivative in omega at constant K_s [N/m^3 / (rad/s)], both of the
+        broadcast shape of omega and K_s.
     """
     w = _validate.frequency(omega)
     ky = cross_wavenumber(belt, m=m)

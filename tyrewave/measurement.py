@@ -93,38 +93,67 @@ def _response(omega, belt, x, *, quantity, ring, excitation, m_max, sidewall_sti
 
 
 def radial_mobility(omega, belt, x, *, ring=False, excitation="line", m_max=20, sidewall_stiffness=0.0):
-    """Radial velocity at positions x per force on the pad at x = 0.
+    r"""Radial velocity at positions x per force on the pad at x = 0, P1 (34) (and (47)-(49) for a point force).
+
+    Each wave of :func:`tyrewave.belt.line_force_waves` arrives as ``V_p exp(-i k_p x)``; on the
+    ring of circumference ``L = 2 pi R`` (not in P1: the method of images) as
+
+    .. math::
+
+        V_p \frac{e^{-ik_p x} + e^{-ik_p (L - x)}}{1 - e^{-ik_p L}}
+
+    and a point force adds the even modes with their modal forces (49) divided by b.
 
     Parameters
     ----------
     omega : array_like
         Angular frequency [rad/s], ``> 0``; broadcast against x along a new last axis.
     belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`); R is the ring's radius.
     x : array_like
-        Positions from the pad along the midline [m], ``>= 0``.
-    ring : bool
-        Close the belt into a ring of circumference 2 pi R (method of images).
-    excitation : {"line", "point"}
-        A line force per width (m = 0 only), or a point force on the midline
-        (the even modes m = 0 ... m_max, P1 (47)-(49)).
+        Positions from the pad along the midline [m], ``>= 0`` (and at most ``2 pi R`` with
+        ``ring``).
+    ring : bool, optional
+        Close the belt into a ring of circumference 2 pi R (method of images); False (the
+        infinite belt) by default.
+    excitation : {"line", "point"}, optional
+        A line force per width (m = 0 only, the default), or a point force on the midline (the
+        even modes m = 0 ... m_max, P1 (47)-(49)).
+    m_max : int, optional
+        Highest mode order summed for a point force, an integer ``>= 0``; 20 by default (unused
+        for a line force).
+    sidewall_stiffness : array_like, optional
+        K_s of one sidewall [N/m^2], as for :func:`tyrewave.belt.wavenumbers`; 0 by default.
 
     Returns
     -------
     ndarray of complex, shape ``omega.shape + x.shape``
-        [m s^-1 / (N m^-1)] for a line force, [m s^-1 / N] for a point force,
-        under ``exp(+i omega t)``. Acceleration is ``i omega`` times it.
+        [m s^-1 / (N m^-1)] for a line force, [m s^-1 / N] for a point force, under
+        ``exp(+i omega t)``. Acceleration is ``i omega`` times it.
     """
     return _response(omega, belt, x, quantity="velocity", ring=ring, excitation=excitation, m_max=m_max,
                      sidewall_stiffness=sidewall_stiffness)
 
 
 def rotation_response(omega, belt, x, *, ring=False, excitation="line", m_max=20, sidewall_stiffness=0.0):
-    """Bending rotation beta at positions x per force on the pad, same arguments as :func:`radial_mobility`.
+    """Bending rotation beta at positions x per force on the pad, for P1 (54).
 
-    The difference of two longitudinal accelerometers on either face of the belt
-    at one position, P1 (54), is ``-omega^2 h beta`` with h their distance
-    across the thickness: it measures beta and cancels any longitudinal motion
-    of the neutral axis. [rad / (N m^-1)] or [rad / N].
+    The rotation of each wave is :func:`tyrewave.belt.rotation_ratio` times its displacement
+    (P1 (5), (25)); on the ring its images enter with the opposite sign, the rotation being odd
+    in x. The difference of two longitudinal accelerometers on either face of the belt at one
+    position, P1 (54), is ``-omega^2 h beta`` with h their distance across the thickness: it
+    measures beta and cancels any longitudinal motion of the neutral axis.
+
+    Parameters
+    ----------
+    omega, belt, x, ring, excitation, m_max, sidewall_stiffness
+        As for :func:`radial_mobility` (omega [rad/s] ``> 0``, x [m] ``>= 0``).
+
+    Returns
+    -------
+    ndarray of complex, shape ``omega.shape + x.shape``
+        beta per force [rad / (N m^-1)] for a line force, [rad / N] for a point force, under
+        ``exp(+i omega t)``.
     """
     return _response(omega, belt, x, quantity="rotation", ring=ring, excitation=excitation, m_max=m_max,
                      sidewall_stiffness=sidewall_stiffness)
@@ -179,17 +208,55 @@ def analyser_estimate(H, *, averages=40, noise=0.01, seed=0, combine=None):
 
 
 def phase_delay(H21):
-    """The phase delay phi = -unwrap(arg H21) [rad] of P1 (50), unwrapped from the first line."""
+    r"""The phase delay of P1 (50), ``phi = k dx``, from a measured transfer function.
+
+    .. math::
+
+        \phi = -\mathrm{unwrap}(\arg H_{21})
+
+    Under ``exp(+i omega t)`` a wave arrives at the second position with the factor
+    ``exp(-i k dx)``, so the delay is minus the phase, unwrapped from the first line.
+
+    Parameters
+    ----------
+    H21 : array_like of complex
+        Transfer function of signal 2 relative to signal 1 (:func:`analyser_estimate`), along the
+        frequency axis (the last axis), lines ascending.
+
+    Returns
+    -------
+    ndarray of float, shape of H21
+        phi [rad], unwrapped along the last axis.
+    """
     return -np.unwrap(np.angle(H21))
 
 
-def fit_phase_slope(f, phi, dx, band, weights=None):
-    """Group speed from the phase slope over a band, P1 (52)-(53), with its standard error.
+@_validate.keyword_only("weights", ("f", "phi", "dx", "band", "weights"))
+def fit_phase_slope(f, phi, dx, band, *, weights=None):
+    r"""Group speed from the phase slope over a band, P1 (52)-(53), with its standard error.
 
-    A straight line ``phi = a + b omega`` is fitted by least squares to the
-    phase delay in ``band = (f_lo, f_hi)`` [Hz] (weighted, e.g. by the coherence);
-    ``c_g = dx / b`` [m/s]. The standard error follows from the scatter of the
-    residuals about the line.
+    A straight line ``phi = a + b omega`` is fitted by (weighted) least squares to the phase delay
+    in the band, and
+
+    .. math::
+
+        c_g = \frac{d\omega}{d\phi}\,\Delta x = \frac{\Delta x}{b}
+
+    The standard error follows from the scatter of the residuals about the line.
+
+    Parameters
+    ----------
+    f : array_like
+        Analyser lines [Hz].
+    phi : array_like
+        Phase delay at each line [rad] (:func:`phase_delay`), of f's shape.
+    dx : float
+        Transducer spacing Delta x [m], ``> 0``.
+    band : tuple of float
+        ``(f_lo, f_hi)`` [Hz], holding at least 3 lines of f (``ValueError`` otherwise).
+    weights : array_like, optional
+        Weight of each line, ``>= 0`` (e.g. the coherence), of f's shape; equal weights by
+        default. Keyword (the old positional call warns).
 
     Returns
     -------
@@ -214,7 +281,28 @@ def fit_phase_slope(f, phi, dx, band, weights=None):
 
 
 def phase_speed_from_phase(f, phi, dx):
-    """Phase speed ``omega dx / phi`` [m/s], P1 (51), from a phase delay unwrapped from 0 Hz."""
+    r"""Phase speed from a phase delay unwrapped from 0 Hz, P1 (50)-(51).
+
+    .. math::
+
+        c_p = \frac{\omega\,\Delta x}{\phi}
+
+    (P1 (51) writes it as the phase slope of a non-dispersive wave).
+
+    Parameters
+    ----------
+    f : array_like
+        Analyser lines [Hz].
+    phi : array_like
+        Phase delay at each line [rad], broadcastable with f, unwrapped from 0 Hz.
+    dx : float
+        Transducer spacing Delta x [m], ``> 0``.
+
+    Returns
+    -------
+    ndarray of float
+        c_p [m/s], of the broadcast shape of f and phi; inf or NaN where phi = 0.
+    """
     if not dx > 0:
         raise ValueError(f"dx (the transducer spacing) must be > 0 m, got {dx!r}")
     w = 2 * np.pi * np.asarray(f, dtype=float)
@@ -234,39 +322,57 @@ class VirtualMeasurement:
     method: str  #: "radial" or "longitudinal"
 
     def group_speed(self, band):
-        """Group speed and its standard error from the phase slope in ``band`` [Hz], P1 (53)."""
+        """Group speed and its standard error from the phase slope in ``band``, P1 (52)-(53).
+
+        Parameters
+        ----------
+        band : tuple of float
+            ``(f_lo, f_hi)`` [Hz], as for :func:`fit_phase_slope`; the lines weighted by the coherence.
+
+        Returns
+        -------
+        c_g, sigma : float
+            The group speed and its standard error [m/s].
+        """
         return fit_phase_slope(self.f, self.phase, self.dx, band, weights=self.coherence)
 
 
 def virtual_experiment(belt, *, method="radial", first=0.3, spacing=0.15, averages=40, noise=0.01, seed=0,
                        ring=True, excitation="line", span=PAPER_SPAN_HZ, lines=800, m_max=20,
                        common_mode=1.0):
-    """Simulate the wave-speed measurement of P1 section 5 on the model belt.
+    """Simulate the wave-speed measurement of P1 section 5, (50)-(54), on the model belt.
 
     Parameters
     ----------
     belt : Belt
-    method : {"radial", "longitudinal"}
-        Two radial accelerometers at ``first`` and ``first + spacing`` (P1 Figure
-        12, (50)-(53)); or two pairs of longitudinal accelerometers on either
-        face at those positions, each pair subtracted, P1 Figure 14, (54). The
-        longitudinal channels also carry a longitudinal wave of the neutral axis
-        (speed sqrt(E_x / rho), amplitude ``common_mode`` times the rotation's
-        at each frequency), which the differences cancel.
-    first, spacing : float
-        Distance of the first position from the pad and the spacing dx [m];
-        P1: 0.3 m and 0.15 m.
+        The belt (:class:`tyrewave.parameters.Belt`), e.g. ``P1_TEST_TYRE``.
+    method : {"radial", "longitudinal"}, optional
+        Two radial accelerometers at ``first`` and ``first + spacing`` (P1 Figure 12,
+        (50)-(53)), the default; or two pairs of longitudinal accelerometers on either face at
+        those positions, each pair subtracted, P1 Figure 14, (54). The longitudinal channels also
+        carry a longitudinal wave of the neutral axis (speed ``sqrt(E_x / rho)`` of P1 (15),
+        Table 1), which the differences cancel.
+    first : float, optional
+        Distance of the first position from the pad [m], ``>= 0``; P1: 0.3 m (the default).
+    spacing : float, optional
+        The spacing dx [m], ``> 0``; P1: 0.15 m (the default).
     averages, noise, seed
         See :func:`analyser_estimate`.
     ring, excitation, m_max
-        See :func:`radial_mobility`.
-    span, lines : float, int
-        Analyser span [Hz] and number of lines (P1: 0-6.4 kHz); lines at
-        ``span / lines`` to ``span``.
+        See :func:`radial_mobility` (here ``ring=True`` by default).
+    span : float, optional
+        Analyser span [Hz], ``> 0``; P1: 0-6.4 kHz (the default, :data:`PAPER_SPAN_HZ`).
+    lines : int, optional
+        Number of analyser lines, ``>= 1``, at ``span / lines`` to ``span``; 800 by default.
+    common_mode : float, optional
+        Amplitude of the neutral axis's longitudinal wave relative to the rotation's at each
+        frequency [-], ``>= 0``; 1 by default. Only with ``method="longitudinal"``.
 
     Returns
     -------
     VirtualMeasurement
+        The lines [Hz], the measured phase delay [rad] and coherence [-], root 1's phase delay
+        ``Re(k_1) dx`` of the infinite belt [rad], the spacing [m] and the method.
     """
     if not spacing > 0:
         raise ValueError(f"spacing must be > 0 m, got {spacing!r}")
@@ -300,8 +406,24 @@ def virtual_experiment(belt, *, method="radial", first=0.3, spacing=0.15, averag
 def ring_ripple(omega, belt, x, *, excitation="line", m_max=20):
     """How far the ring's response departs from the infinite belt's: ``|Y_ring / Y_infinite - 1|``.
 
-    Large where waves returning round the tyre build standing waves (the belt's
-    resonances); small where the damping has taken them away.
+    Large where waves returning round the tyre build standing waves (the belt's resonances);
+    small where the damping has taken them away (P1 section 5: "no circumferential resonances").
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``> 0``.
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`), closed on a ring of radius R.
+    x : array_like
+        Positions from the pad [m], in [0, 2 pi R].
+    excitation, m_max
+        As for :func:`radial_mobility`.
+
+    Returns
+    -------
+    ndarray of float, shape ``omega.shape + x.shape``
+        The ripple [-], ``>= 0``.
     """
     ring = radial_mobility(omega, belt, x, ring=True, excitation=excitation, m_max=m_max)
     free = radial_mobility(omega, belt, x, ring=False, excitation=excitation, m_max=m_max)
@@ -311,8 +433,29 @@ def ring_ripple(omega, belt, x, *, excitation="line", m_max=20):
 def ring_ripple_frequency(belt, x=0.0, *, tol=0.1, f_min=10.0, f_max=5000.0, n=2000):
     """The lowest frequency [Hz] above which the ring's response stays within ``tol`` of the infinite belt's.
 
-    Above it no circumferential resonance shows, and the belt near the pad behaves
-    as if it were of infinite extent (P1 sections 3, 5 and 6).
+    Above it no circumferential resonance shows, and the belt near the pad behaves as if it were of
+    infinite extent (P1 sections 3, 5 and 6). Searched on a logarithmic axis (:func:`ring_ripple`
+    of a line force).
+
+    Parameters
+    ----------
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`).
+    x : float or array_like, optional
+        Position(s) from the pad [m], in [0, 2 pi R]; 0 (the pad) by default. For several, the
+        largest ripple counts.
+    tol : float, optional
+        Largest ripple taken as no resonance [-], ``> 0``; 0.1 by default.
+    f_min, f_max : float, optional
+        The search range [Hz], ``0 < f_min < f_max``; 10 Hz and 5 kHz by default.
+    n : int, optional
+        Number of frequencies searched, ``>= 2``; 2000 by default.
+
+    Returns
+    -------
+    float
+        The frequency [Hz], in [f_min, f_max]: ``f_min`` if the ripple is below tol everywhere,
+        ``f_max`` if it is not below tol near f_max.
     """
     f = np.geomspace(f_min, f_max, n)
     r = ring_ripple(2 * np.pi * f, belt, x)[..., 0] if np.ndim(x) == 0 else ring_ripple(2 * np.pi * f, belt, x).max(-1)

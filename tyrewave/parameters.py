@@ -80,20 +80,28 @@ class Belt:
 
 
 def belt_tension_from_pressure(pressure, radius):
-    """Belt tension per width from the inflation pressure, P1 eq. (21).
+    """Belt tension per width from the inflation pressure, P1 (21).
+
+    .. math::
+
+        N_x = P R
+
+    P1 section 2.3 evaluates it as 5.4e4 N/m for 2 bar and 0.3 m; the product is 6.0e4 N/m
+    (errata P1-eq21-arithmetic; the preset keeps Table 1's 5.9e4 N/m).
 
     Parameters
     ----------
     pressure : array_like
-        Inflation pressure P (gauge) [Pa], ``>= 0``.
+        Inflation pressure P (gauge) [Pa], finite and ``>= 0``.
     radius : float
-        Belt radius R [m], ``> 0``.
+        Belt radius R [m], finite and ``> 0`` (P1 Table 1's "diameter" is a radius, errata
+        P1-table1-radius).
 
     Returns
     -------
-    ndarray
-        N_x = P R [N/m]: the hoop tension of a thin cylinder, the sidewalls'
-        share neglected (P1 section 2.3).
+    ndarray of float, shape of pressure
+        N_x [N/m]: the hoop tension of a thin cylinder, the sidewalls' share neglected (P1
+        section 2.3).
     """
     p = np.asarray(pressure, dtype=float)
     if np.any(~np.isfinite(p)) or np.any(p < 0):
@@ -244,15 +252,25 @@ class Sidewall:
 
 
 def plate_bending_stiffness(modulus, thickness):
-    """Bending stiffness per width of a thin plate, ``E t^3 / 12`` [N m] (Poisson's ratio neglected, as for
-    the belt's B_x of P1).
+    r"""Bending stiffness per width of a thin plate [N m] (Poisson's ratio neglected, as for the belt's B_x of P1).
+
+    .. math::
+
+        B = \frac{E t^3}{12}
+
+    The presets' sidewall bending stiffness B_s with E_s and t_s of the caption of P2 Figure 12.
 
     Parameters
     ----------
     modulus : float
-        Young's modulus E [N/m^2], > 0.
+        Young's modulus E [N/m^2], ``> 0``.
     thickness : float
-        Thickness t [m], > 0.
+        Thickness t [m], ``> 0``.
+
+    Returns
+    -------
+    float
+        B [N m].
     """
     if not modulus > 0:
         raise ValueError(f"modulus must be > 0 N/m^2, got {modulus!r}")
