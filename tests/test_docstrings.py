@@ -24,15 +24,13 @@ except ImportError:  # numpydoc is not a dependency of the package
 #: Modules whose public functions all have numpydoc Parameters and Returns sections.
 COVERED = [
     "tyrewave.sidewall", "tyrewave.coupled", "tyrewave.belt", "tyrewave.crossbelt", "tyrewave.foundation",
-    "tyrewave.conventions", "tyrewave.parameters", "tyrewave.measurement", "tyrewave.analysis",
+    "tyrewave.conventions", "tyrewave.parameters", "tyrewave.measurement", "tyrewave.derivations",
+    "tyrewave.audit", "tyrewave.report", "tyrewave.analysis", "tyrewave._validate",
 ]
 
-#: Modules not yet covered (public functions with a Parameters section, as of issue 12: derivations 17 of 20,
-#: audit 1 of 16, report 0 of 4, claims 0 of 4, figures 0 of 40, widgets 0 of 10).
-NOT_YET_COVERED = [
-    "tyrewave.derivations", "tyrewave.audit", "tyrewave.report", "tyrewave.claims", "tyrewave.figures",
-    "tyrewave.widgets",
-]
+#: Modules not yet covered (public functions with a Parameters section, as of issue 12: claims 0 of 4,
+#: figures 0 of 40, widgets 0 of 10).
+NOT_YET_COVERED = ["tyrewave.claims", "tyrewave.figures", "tyrewave.widgets"]
 
 #: Modules with no public function (data and classes only): when one gains a function, it moves to COVERED.
 NO_PUBLIC_FUNCTIONS = ["tyrewave.errata"]

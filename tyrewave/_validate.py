@@ -8,7 +8,20 @@ import numpy as np
 
 
 def frequency(omega, *, allow_zero=True):
-    """Angular frequency as a float array; ``ValueError`` unless finite and >= 0 (> 0)."""
+    """Angular frequency as a float array; ``ValueError`` unless finite and ``>= 0`` (``> 0``).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], real.
+    allow_zero : bool, optional
+        Accept omega = 0 (True, the default) or require omega > 0.
+
+    Returns
+    -------
+    ndarray of float, shape of omega
+        omega [rad/s]. A ValueError names the valid range, ``[0, inf)`` or ``(0, inf)``.
+    """
     try:
         w = np.asarray(omega, dtype=float)
     except (TypeError, ValueError):
@@ -23,14 +36,36 @@ def frequency(omega, *, allow_zero=True):
 
 
 def mode_order(m):
-    """Cross-belt mode order: an integer >= 0."""
+    """Cross-belt mode order: an integer ``>= 0`` (``ValueError`` otherwise; a bool is refused).
+
+    Parameters
+    ----------
+    m : int
+        The number of half-wavelengths across the belt, P1 (42).
+
+    Returns
+    -------
+    int
+        m.
+    """
     if isinstance(m, bool) or not isinstance(m, numbers.Integral) or m < 0:
         raise ValueError(f"m must be an integer >= 0 (number of half-wavelengths across the belt), got {m!r}")
     return int(m)
 
 
 def sidewall_stiffness(value):
-    """Sidewall dynamic stiffness per length [N/m^2]: finite, Im >= 0 (passive)."""
+    """Sidewall dynamic stiffness per length: finite, ``Im >= 0`` (passive under ``exp(+i omega t)``).
+
+    Parameters
+    ----------
+    value : array_like
+        K_s of one sidewall [N/m^2], real or complex.
+
+    Returns
+    -------
+    ndarray of complex, shape of value
+        K_s [N/m^2]; a ValueError for NaN, inf or ``Im K_s < 0``.
+    """
     try:
         k = np.asarray(value, dtype=complex)
     except (TypeError, ValueError):
@@ -46,7 +81,18 @@ def sidewall_stiffness(value):
 
 
 def position(x):
-    """Distance along the belt [m]: finite real numbers."""
+    """Distance along the belt: finite real numbers (``ValueError`` otherwise).
+
+    Parameters
+    ----------
+    x : array_like
+        Distance along the belt [m].
+
+    Returns
+    -------
+    ndarray of float, shape of x
+        x [m].
+    """
     try:
         xx = np.asarray(x, dtype=float)
     except (TypeError, ValueError):
@@ -63,9 +109,21 @@ BELT_FORMS = ("eliminated", "paper")
 def belt_form(form):
     """The belt's dispersion form, ``"eliminated"`` or ``"paper"``; ``"exact"``, its old name, warns.
 
-    ``"exact"`` named the one-dimensional elimination of P1 (3)-(7) with the foundation
-    of (9); for a cross-belt mode m > 0 that is not the exact plate, so it was renamed
-    (tyrewave 0.2; the old name goes in the release after).
+    ``"exact"`` named the one-dimensional elimination of P1 (3)-(7) with the foundation of (9);
+    for a cross-belt mode m > 0 that is not the exact plate, so it was renamed (tyrewave 0.2;
+    the old name goes in the release after).
+
+    Parameters
+    ----------
+    form : {"eliminated", "paper", "exact"}
+        The form (see :func:`tyrewave.belt.dispersion_coefficients`); anything else raises a
+        ValueError.
+
+    Returns
+    -------
+    str
+        ``"eliminated"`` or ``"paper"`` (``"exact"`` becomes ``"eliminated"`` with a
+        DeprecationWarning).
     """
     if form == "exact":
         warnings.warn('form="exact" is now form="eliminated" (the one-dimensional elimination of the rotation, '

@@ -186,7 +186,20 @@ _CACHE = {}
 
 
 def symbol(name, paper="P1"):
-    """The sympy symbol (or undefined function, for the names of fields) of ``name`` in ``paper``."""
+    """The sympy symbol of ``name`` in ``paper``, positive unless the paper gives it a sign.
+
+    Parameters
+    ----------
+    name : str
+        A symbol of the paper's ``UNITS`` table, e.g. ``"B_x"`` (``KeyError`` for another).
+    paper : {"P1", "P2"}, optional
+        Whose ``UNITS`` to use; "P1" by default.
+
+    Returns
+    -------
+    sympy.Symbol
+        The same object on every call (cached), so that expressions built from it compare.
+    """
     key = (paper, name)
     if key not in _CACHE:
         if name not in UNITS[paper]:
@@ -206,9 +219,17 @@ class DimensionError(ValueError):
 
 
 def format_dimension(d):
-    """A dimension as SI text, in newtons where it has mass and time (N m^-2, N s m^-2), else kg^a m^b s^c.
+    """A dimension as SI text: in newtons where it has mass and time (N m^-2, N s m^-2), else kg^a m^b s^c.
 
-    A dimensionless quantity gives "1".
+    Parameters
+    ----------
+    d : tuple of Fraction
+        The (kg, m, s) exponents, e.g. from :func:`dimension`.
+
+    Returns
+    -------
+    str
+        The unit, e.g. ``"N m^-2"``; ``"1"`` for a dimensionless quantity.
     """
     kg, m, s = d
     if kg != 0 and s != 0:
@@ -221,6 +242,19 @@ def format_dimension(d):
 
 def dimension(expr, paper="P1"):
     """The SI dimension (kg, m, s) of a sympy expression built from the symbols of ``UNITS[paper]``.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        Numbers, the paper's symbols and fields (:func:`symbol`), and sums, products, powers,
+        derivatives, integrals, sums over an index, Dirac deltas and elementary functions of them.
+    paper : {"P1", "P2"}, optional
+        Whose ``UNITS`` to use; "P1" by default.
+
+    Returns
+    -------
+    tuple of Fraction
+        The (kg, m, s) exponents (all 0 for a dimensionless expression).
 
     Raises
     ------
@@ -340,7 +374,19 @@ def dimension_check(sides, paper="P1"):
 
 
 def parse_unit(text):
-    """A unit as written in P1 Table 1 ("N/m^2", "N m", "kg/m^3", "-") as a (kg, m, s) dimension."""
+    """A unit as written in P1 Table 1 ("N/m^2", "N m", "kg/m^3", "-") as a (kg, m, s) dimension.
+
+    Parameters
+    ----------
+    text : str
+        Products of N, m, kg, s and Pa with integer or fractional powers (``^p``), at most one
+        ``/``; ``"-"``, an em dash or nothing for a dimensionless quantity.
+
+    Returns
+    -------
+    tuple of Fraction
+        The (kg, m, s) exponents.
+    """
     base = {"N": _NEWTON, "m": _M, "kg": _KG, "s": _S, "Pa": _PA}
     if text.strip() in ("-", "—", ""):
         return _ONE
@@ -356,12 +402,23 @@ def parse_unit(text):
 def harmonic(expr, waves, paper="P1"):
     """Replace every derivative of the fields by its factor for a harmonic wave, and the fields by 1.
 
+    Under ``exp(+i omega t)``, waves ``exp(-i k x)``: d/dt -> i omega, d/dx -> -i k.
+
     Parameters
     ----------
     expr : sympy.Expr
+        An expression in the paper's fields (undefined functions such as ``w(x, t)``) and their
+        derivatives.
     waves : dict
         ``{variable: factor}``, e.g. ``{x: -I k, t: I omega}`` for ``exp(i omega t - i k x)``; a
         cross-belt ``cos(k_m y)`` or ``exp(-i k_m y)`` both give ``{y: -I k_m}`` for even orders.
+    paper : {"P1", "P2"}, optional
+        The paper (unused by the substitution, kept for a uniform signature); "P1" by default.
+
+    Returns
+    -------
+    sympy.Expr
+        expr with each derivative ``d^n f / d v^n`` replaced by ``waves[v]**n`` and each field by 1.
     """
     def factor(d):
         f = 1
@@ -1267,7 +1324,20 @@ _COORDINATES = {"x", "y", "z", "t", "m", "p"}
 
 
 def symbols_used(paper="P1", numbered_only=True):
-    """The names of the symbols and fields in the held forms of a paper's equations."""
+    """The names of the symbols and fields in the held forms of a paper's equations.
+
+    Parameters
+    ----------
+    paper : {"P1", "P2"}, optional
+        The paper, a key of :data:`EQUATIONS`; "P1" by default.
+    numbered_only : bool, optional
+        Only the numbered equations (True, the default), or the formulas of the text as well.
+
+    Returns
+    -------
+    set of str
+        The symbol and field names.
+    """
     names = set()
     for e in EQUATIONS[paper]:
         if numbered_only and not e.numbered:
@@ -1767,7 +1837,21 @@ FINDINGS = {"P1": _FINDINGS_P1, "P2": _FINDINGS_P2}
 
 
 def equation(paper, label):
-    """The :class:`Equation` of ``paper`` with ``label``, e.g. ``equation("P1", "(17)")``."""
+    """The :class:`Equation` of ``paper`` with ``label``, e.g. ``equation("P1", "(17)")``.
+
+    Parameters
+    ----------
+    paper : {"P1", "P2"}
+        The paper, a key of :data:`EQUATIONS`.
+    label : str
+        The equation's label: ``"(17)"`` for a numbered equation (P2's ``"(41a)"``), the text's
+        label for a formula of the text (``KeyError`` for another).
+
+    Returns
+    -------
+    Equation
+        The record.
+    """
     for e in EQUATIONS[paper]:
         if e.label == label:
             return e
@@ -1775,7 +1859,18 @@ def equation(paper, label):
 
 
 def finding_id(f):
-    """A finding's short name: the paper and its place in that paper's list, e.g. "P1-12"."""
+    """A finding's short name: the paper and its place in that paper's list, e.g. "P1-12".
+
+    Parameters
+    ----------
+    f : Finding
+        A finding of :data:`FINDINGS`.
+
+    Returns
+    -------
+    str
+        ``"<paper>-<n>"``, n counted from 1.
+    """
     return f"{f.paper}-{FINDINGS[f.paper].index(f) + 1}"
 
 
@@ -1783,7 +1878,19 @@ _RESIDUALS = {}
 
 
 def symbolic_residual(e):
-    """Derived minus held of an equation with a ``check``, simplified (cached); None without one."""
+    """Derived minus held of an equation with a ``check``, simplified (cached).
+
+    Parameters
+    ----------
+    e : Equation
+        An equation record of :data:`EQUATIONS`.
+
+    Returns
+    -------
+    sympy.Expr or sympy.Matrix or None
+        What its ``check`` returns (zero where the held form follows from the others); None
+        for an equation without a check.
+    """
     if e.check is None:
         return None
     key = (e.paper, e.label)
@@ -1801,6 +1908,16 @@ def summary(paper="P1"):
 
     "equation numbers" counts the paper's numbers, "numbered equations" its numbered equations
     (P2's (41)-(43) each have two: (41a), (41b), ...).
+
+    Parameters
+    ----------
+    paper : {"P1", "P2"}, optional
+        The paper whose records are counted; "P1" by default.
+
+    Returns
+    -------
+    dict of str to int
+        The counts, by name ("equation numbers", "symbolic checks passed", "findings: typo", ...).
     """
     eqs = EQUATIONS.get(paper, ())
     numbered = {e.label.split(")")[0] + ")" for e in eqs if e.numbered}
@@ -1835,7 +1952,18 @@ def _code(text):
 
 
 def equations_markdown(paper="P1"):
-    """The per-equation table: dimension of the held form, the printed form, the symbolic check, findings."""
+    """The per-equation table: dimension of the held form, the printed form, the symbolic check, findings.
+
+    Parameters
+    ----------
+    paper : {"P1", "P2"}, optional
+        The paper whose :data:`EQUATIONS` are tabled; "P1" by default.
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per :class:`Equation` of the paper.
+    """
     by_eq = {}
     for f in FINDINGS.get(paper, ()):
         if f.equation:
@@ -1860,7 +1988,18 @@ def equations_markdown(paper="P1"):
 
 
 def findings_markdown(paper="P1"):
-    """The findings grouped by severity, each with its quote, what is wrong, and its links."""
+    """The findings grouped by severity, each with its quote, what is wrong, and its links.
+
+    Parameters
+    ----------
+    paper : {"P1", "P2"}, optional
+        The paper whose :data:`FINDINGS` are listed; "P1" by default.
+
+    Returns
+    -------
+    str
+        Markdown: a heading per severity (most serious first) and a paragraph per finding.
+    """
     out = []
     fs = FINDINGS.get(paper, ())
     for s in SEVERITIES:
@@ -1883,7 +2022,14 @@ def findings_markdown(paper="P1"):
 
 
 def table_1_units_markdown():
-    """P1 Table 1's unit column against the dimension the audit gives each symbol."""
+    """P1 Table 1's unit column against the dimension the audit gives each symbol.
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per row of :data:`tyrewave.parameters.TABLE_1_ROWS`, with
+        whether the two agree.
+    """
     rows = ["| characteristic | symbol | Table 1 unit | audit's dimension | agree |", "|---|---|---|---|---|"]
     for name, sym, _, when, _, unit, _ in TABLE_1_ROWS:
         ours = UNITS["P1"][sym]
@@ -1894,7 +2040,19 @@ def table_1_units_markdown():
 
 
 def appendix_markdown(paper="P1"):
-    """The paper's nomenclature, symbol by symbol, with the symbol the text uses and its dimension."""
+    """The paper's nomenclature, symbol by symbol, with the symbol the text uses and its dimension.
+
+    Parameters
+    ----------
+    paper : {"P1", "P2"}, optional
+        The paper whose nomenclature (:data:`APPENDIX`) is tabled; "P1" by default (P2 has
+        none: a table without rows).
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per entry of :data:`APPENDIX` for the paper.
+    """
     rows = ["| printed symbol | printed meaning | symbol in the equations | dimension |", "|---|---|---|---|"]
     for printed, meaning, ours in APPENDIX[paper]:
         rows.append(f"| {_code(printed)} | {_md(meaning)} | {_code(ours)} | {format_dimension(UNITS[paper][ours])} |")
@@ -1902,7 +2060,18 @@ def appendix_markdown(paper="P1"):
 
 
 def cross_references_markdown(paper="P2"):
-    """Where ``paper`` cites P1: its words, the place in P1 they point at, and the verdict."""
+    """Where ``paper`` cites P1: its words, the place in P1 they point at, and the verdict.
+
+    Parameters
+    ----------
+    paper : {"P2"}, optional
+        The citing paper, a key of :data:`CROSS_REFERENCES`; "P2" by default.
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per citation.
+    """
     rows = ["| the citing text | points at | verdict |", "|---|---|---|"]
     for quote, target, _, verdict in CROSS_REFERENCES[paper]:
         rows.append(f"| {_code(' '.join(quote.split()))} | {target} | {_md(verdict)} |")

@@ -240,7 +240,20 @@ def shear_angles():
 
 
 def equation_34_printed():
-    """P1 (34) as printed, with k_cx^2 = omega^2 rho I / B."""
+    r"""P1 (34) as printed, with ``k_cx^2 = omega^2 rho I / B`` (14).
+
+    .. math::
+
+        \dot w = \frac{\omega F}{2(S_x + N_x)(k_1^2 - k_2^2)} \left\{\frac{1}{k_1}\left[(k_1^2 - k_{cx}^2)
+        + \frac{S_x}{B_x}\right] e^{-ik_1x} - \frac{1}{k_2}\left[(k_2^2 - k_{cx}^2)
+        + \frac{S_x}{B_x}\right] e^{-ik_2x}\right\}
+
+    Returns
+    -------
+    sympy.Expr
+        The velocity w_dot [m/s] of a line force per width F [N/m] at x, in the symbols of
+        :func:`symbols` (``B, S, N, rhoI, omega, x, F, k_1, k_2``).
+    """
     s = symbols()
     B, S, N, rhoI, w, x, F, k1, k2 = (s[n] for n in ("B", "S", "N", "rhoI", "omega", "x", "F", "k1", "k2"))
     kc2 = w**2 * rhoI / B
@@ -300,7 +313,15 @@ def input_mobility_limits():
 
 # --------------------------------------------------------------------------- P2 section 2: the sidewall
 def sidewall_symbols():
-    """theta, l_s, b, P, B_s, mu_s (positive)."""
+    """The symbols of P2 section 2: theta, l_s, b, P, B_s, mu_s (positive).
+
+    Returns
+    -------
+    dict of str to sympy.Symbol
+        Keys ``"theta"`` (the sidewall's half-angle [rad]), ``"ls"`` (its length l_s [m]),
+        ``"b"`` (the belt's width [m]), ``"P"`` (the pressure [Pa]), ``"Bs"`` (the bending
+        stiffness B_s [N m]) and ``"mus"`` (the mass per area mu_s [kg/m^2]).
+    """
     return dict(zip(("theta", "ls", "b", "P", "Bs", "mus"), sp.symbols("theta l_s b P B_s mu_s", positive=True),
                     strict=True))
 
@@ -322,7 +343,21 @@ def sidewall_displacement_ratio():
 
 
 def sidewall_volume_slope():
-    """P2 (14) against the derivative of (13): returns (d(13)/d theta, printed (14))."""
+    r"""P2 (14) against the derivative of (13), the air volume enclosed per unit length of tyre.
+
+    .. math::
+
+        V = b l_s\left(\frac{\sin\theta}{\theta} + \frac{l_s}{b}\,\frac{1}{2\theta}
+        \left(1 - \frac{\sin 2\theta}{2\theta}\right)\right), \quad
+        \frac{dV}{d\theta} = \frac{b l_s}{\theta^2}(\theta\cos\theta - \sin\theta)
+        \left(1 - \frac{l_s\cos\theta}{b\theta}\right)
+
+    Returns
+    -------
+    derived, printed : sympy.Expr
+        ``dV/d theta`` of (13), differentiated, and (14) as printed [m^2], in the symbols of
+        :func:`sidewall_symbols`.
+    """
     s = sidewall_symbols()
     t, ls, b = s["theta"], s["ls"], s["b"]
     V = b * ls * (sp.sin(t) / t + (ls / b) / (2 * t) * (1 - sp.sin(2 * t) / (2 * t)))

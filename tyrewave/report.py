@@ -34,7 +34,15 @@ def _tex(symbol):
 
 
 def table_1_markdown():
-    """P1 Table 1 as printed, with where each row is used: the preset field it feeds and its value."""
+    """P1 Table 1 as printed, with where each row is used: the preset field it feeds and its value.
+
+    Returns
+    -------
+    str
+        A Markdown table, one row per row of :data:`tyrewave.parameters.TABLE_1_ROWS`
+        (characteristic, symbol in TeX, part, static or frequency, value, unit, use), values in SI
+        units with four significant figures.
+    """
     rows = ["| characteristic | symbol | part | static / frequency | value | unit | used as |",
             "|---|---|---|---|---|---|---|"]
     for name, sym, part, when, value, unit, field in TABLE_1_ROWS:
@@ -44,7 +52,19 @@ def table_1_markdown():
 
 
 def preset_markdown(belt=TABLE_1):
-    """Every field of a Belt with its value and its documented meaning."""
+    """Every field of a Belt with its value, as a Markdown table.
+
+    Parameters
+    ----------
+    belt : Belt, optional
+        The belt (:class:`tyrewave.parameters.Belt`); ``TABLE_1`` by default.
+
+    Returns
+    -------
+    str
+        A Markdown table of field name and value (SI units, four significant figures; each
+        field's unit is in its documentation, :class:`tyrewave.parameters.Belt`).
+    """
     rows = ["| field | value |", "|---|---|"]
     for f in fields(belt):
         rows.append(f"| `{f.name}` | {_num(getattr(belt, f.name))} |")
@@ -52,7 +72,14 @@ def preset_markdown(belt=TABLE_1):
 
 
 def errata_markdown():
-    """The errata as MyST paragraphs: printed, corrected, evidence, guarding test."""
+    """The errata as MyST paragraphs: printed, corrected, evidence, guarding test.
+
+    Returns
+    -------
+    str
+        One paragraph group per erratum of :data:`tyrewave.errata.ERRATA`, in order: where, the id,
+        the printed and the implemented form as display math, the evidence and the test.
+    """
     out = []
     for e in ERRATA:
         out.append(
@@ -65,17 +92,25 @@ def errata_markdown():
 def erratum_markdown(id, tag=None):
     """One erratum as a MyST warning admonition, for the page where its equation is used.
 
-    The admonition is a dropdown: its title names the erratum where the derivation uses the equation, and
-    a click shows the printed and the corrected forms, so that the derivation reads on without a break.
+    The admonition is a dropdown: its title names the erratum where the derivation uses the
+    equation, and a click shows the printed and the corrected forms, so that the derivation reads
+    on without a break.
 
     Parameters
     ----------
     id : str
-        The erratum's ``id`` in :data:`tyrewave.errata.ERRATA`, e.g. ``"P1-eq17-sign"``.
+        The erratum's ``id`` in :data:`tyrewave.errata.ERRATA`, e.g. ``"P1-eq17-sign"``
+        (``ValueError`` for another).
     tag : str, optional
         The paper's equation number, e.g. ``"P1.17"``. Given, the printed form is tagged
         "(P1.17, printed)" and the corrected one "(P1.17, corrected)", so both carry the paper's
         number and neither can be taken for the other.
+
+    Returns
+    -------
+    str
+        The MyST admonition (``:::{admonition}`` ... ``:::``), ending with a link to the errata
+        appendix.
     """
     by_id = {e.id: e for e in ERRATA}
     if id not in by_id:
