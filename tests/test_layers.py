@@ -131,3 +131,37 @@ def test_every_zip_in_the_package_is_strict():
         for node in ast.walk(ast.parse((PACKAGE / f"{module}.py").read_text())):
             if isinstance(node, ast.Call) and getattr(node.func, "id", None) == "zip":
                 assert any(k.arg == "strict" for k in node.keywords), f"{module}.py:{node.lineno}: zip without strict"
+
+
+
+#: Imports of a sibling inside a function that are deliberate: derivations loads sympy, which the
+#: physics modules must not load at import (test_physics_modules_do_not_import_plotting_or_widgets).
+LAZY_SIBLINGS = {"claims": {"derivations"}}
+
+
+def _late_imports(source):
+    """The tyrewave modules (conventions, belt, ...) that ``source`` imports below its top level."""
+    tree = ast.parse(source)
+    top = set(map(id, tree.body))
+    late = set()
+    for node in ast.walk(tree):
+        if id(node) in top:
+            continue
+        if isinstance(node, ast.ImportFrom) and (node.level or (node.module or "").startswith("tyrewave")):
+            target = (node.module or "").removeprefix("tyrewave").lstrip(".")
+            late |= {target.split(".")[0]} if target else {a.name for a in node.names}
+        elif isinstance(node, ast.Import):
+            late |= {a.name.split(".")[1] for a in node.names if a.name.startswith("tyrewave.")}
+    return late
+
+
+@pytest.mark.parametrize("module", MODULES)
+def test_siblings_and_conventions_are_imported_at_the_top(module):
+    """Issue 12: no module re-imports conventions names or a sibling module inside a function."""
+    assert _late_imports((PACKAGE / f"{module}.py").read_text()) <= LAZY_SIBLINGS.get(module, set())
+
+
+def test_the_late_import_finder_finds_them():
+    source = ("import numpy as np\nfrom . import belt\n\ndef f():\n    from .conventions import outgoing_root\n"
+              "    from . import crossbelt as c\n    import tyrewave.sidewall\n    import scipy\n")
+    assert _late_imports(source) == {"conventions", "crossbelt", "sidewall"}
