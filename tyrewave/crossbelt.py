@@ -119,7 +119,10 @@ def modal_force(*, m):
 
 @_validate.keyword_only("m", ("belt", "m"))
 def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False, f_max=2.0e4):
-    """Frequencies [Hz] where a lossless root of mode m passes through k = 0, P1 (44), ascending.
+    """Frequencies [Hz] where a lossless root of mode m passes through k = 0, ascending.
+
+    P1 (44), corrected: see errata P1-eq44-sidewall-sign (and, in the default eliminated form,
+    P1-eq10-foundation).
 
     Found from the dispersion relation itself (:func:`tyrewave.belt.dispersion_coefficients`):
     the frequencies at which its constant term c (the product of the two roots k^2, times a)
@@ -198,7 +201,10 @@ def _factored(kwargs):
 
 @_validate.keyword_only("m", ("belt", "m"))
 def cut_on_frequency(belt, *, m, **kwargs):
-    r"""Cut-on frequency of mode m [Hz]: where its lossless root 1 passes through k = 0, P1 (44).
+    r"""Cut-on frequency of mode m [Hz]: where its lossless root 1 passes through k = 0.
+
+    P1 (44), corrected: see errata P1-eq44-sidewall-sign (and P1-eq10-foundation for the default
+    eliminated form).
 
     0 for m = 0 without a sidewall (the tension wave propagates from 0 Hz); with a sidewall, the
     belt/sidewall resonance. In the (default) eliminated form the constant term of the
@@ -237,7 +243,9 @@ def cut_on_frequency(belt, *, m, **kwargs):
 
 @_validate.keyword_only("m", ("belt", "m"))
 def rotational_cut_on_frequency(belt, *, m, **kwargs):
-    r"""Cut-on frequency of the rotational wave (root 2) of mode m [Hz], P1 (44).
+    r"""Cut-on frequency of the rotational wave (root 2) of mode m [Hz].
+
+    P1 (44), corrected: see errata P1-eq44-sidewall-sign.
 
     In the eliminated form (the default) it is the zero of the other factor of the constant term
     (see :func:`cut_on_frequency`), the same for every m:

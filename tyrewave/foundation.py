@@ -114,7 +114,8 @@ def sidewall_modal_stiffness(belt, sidewall_stiffness, *, m):
 def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=False):
     r"""Foundation stiffness per area that mode m puts under the belt, and its slope, P1 (39)-(40) and (44).
 
-    Moved to the left of (44), with the sign of errata P1-eq44-sidewall-sign:
+    P1 (44), corrected: see errata P1-eq44-sidewall-sign (the sidewalls' term moves to the left
+    of (44) with a plus sign):
 
     .. math::
 
