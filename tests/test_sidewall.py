@@ -1,11 +1,13 @@
 """The sidewall below its ring frequency, P2 section 2."""
 
+import inspect
+import warnings
 from dataclasses import replace
 
 import numpy as np
 import pytest
 import sympy as sp
-from numpy.testing import assert_allclose
+from numpy.testing import assert_allclose, assert_array_equal
 from scipy.integrate import quad
 
 from tyrewave import BAR, derivations, sidewall as sw
@@ -388,9 +390,39 @@ def test_above_ring_frequency_keeps_the_shape(omega):
 def test_above_ring_frequency_follows_the_angle():
     t = 1.3 * sw.equilibrium_angle(S)
     w = 2 * np.pi * np.geomspace(10.0, 5e3, 50)
-    assert_allclose(sw.above_ring_frequency(w, S, t), w >= 2 * np.pi * sw.ring_frequency(S, t))
+    assert_allclose(sw.above_ring_frequency(w, S, theta=t), w >= 2 * np.pi * sw.ring_frequency(S, theta=t))
     with pytest.raises(ValueError):
         sw.above_ring_frequency(-1.0, S)
+
+
+def test_theta_is_keyword_only_for_the_ring_frequency_and_the_switch_and_the_positional_form_warns():
+    t = 1.3 * sw.equilibrium_angle(S)
+    w = 2 * np.pi * np.geomspace(10.0, 5e3, 50)
+    with pytest.warns(DeprecationWarning, match="theta as a positional argument"):
+        old = sw.ring_frequency(S, t)
+    assert old == sw.ring_frequency(S, theta=t) != sw.ring_frequency(S)
+    with pytest.warns(DeprecationWarning, match="theta as a positional argument"):
+        old_mask = sw.above_ring_frequency(w, S, t)
+    assert_array_equal(old_mask, sw.above_ring_frequency(w, S, theta=t))
+    assert not np.array_equal(old_mask, sw.above_ring_frequency(w, S))  # the angle does move the switch here
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the keyword and the default forms do not warn
+        sw.ring_frequency(S, theta=t), sw.ring_frequency(S), sw.above_ring_frequency(w, S, theta=t)
+    for f in (sw.ring_frequency, sw.above_ring_frequency):
+        assert inspect.signature(f).parameters["theta"].kind is inspect.Parameter.KEYWORD_ONLY
+
+
+def test_longitudinal_stiffness_takes_no_angle_and_the_old_keyword_warns():
+    # the in-plane rod (E_s, t_s, rho_s, l_s) does not depend on the angle: theta was accepted and ignored
+    assert "theta" not in inspect.signature(sw.longitudinal_stiffness).parameters
+    kx = W / 100.0
+    with pytest.warns(DeprecationWarning, match="theta is not used"):
+        old = sw.longitudinal_stiffness(W, S, theta=0.3, kx=kx)
+    new = sw.longitudinal_stiffness(W, S, kx=kx)
+    assert_array_equal(old[0], new[0])
+    assert_array_equal(old[1], new[1])
+    with pytest.raises(TypeError):
+        sw.longitudinal_stiffness(W, S, thetaa=0.3)  # any other keyword is still an error
 
 
 def test_tension_limit_stiffness_is_the_straight_sidewall_under_a_100_m_per_s_belt_wave():

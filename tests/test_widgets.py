@@ -69,7 +69,7 @@ def test_sidewall_explorer_load_moves_the_angle():
     s = SIDEWALL_TABLE_1
     t = sw.angle_under_load(-0.5 * s.pressure * s.width, s)
     K = np.abs(sw.dynamic_stiffness(2 * np.pi * ex.f, s, theta=t))
-    below = ex.f <= sw.ring_frequency(s, t)
+    below = ~sw.above_ring_frequency(2 * np.pi * ex.f, s, theta=t)  # the one switch, as the figure takes it
     assert_allclose(ex.lines[0].get_ydata()[below], K[below])
     assert f"{np.degrees(t):.1f}" in ex.status.value
     w = 2 * np.pi * ex.f

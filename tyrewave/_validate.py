@@ -116,3 +116,35 @@ def keyword_only(name, legacy):
         return wrapper
 
     return decorate
+
+
+def dropped_keyword(name, reason):
+    """Decorator: the keyword ``name``, accepted and never used, is dropped; calls that pass it work and warn.
+
+    Parameters
+    ----------
+    name : str
+        The keyword the function no longer takes (``"theta"``).
+    reason : str
+        Why it is not used, for the warning (``"the in-plane rod does not depend on the angle"``).
+
+    Returns
+    -------
+    callable
+        A decorator. The function it wraps, called with ``name=...``, ignores the value,
+        as it always did, and emits a ``DeprecationWarning`` (the keyword goes in the
+        release after 0.1); without it, the call goes straight through.
+    """
+
+    def decorate(function):
+        @functools.wraps(function)
+        def wrapper(*args, **kwargs):
+            if name in kwargs:
+                del kwargs[name]
+                warnings.warn(f"{function.__name__}: {name} is not used ({reason}) and is deprecated; drop it "
+                              "(it will be removed in the next release)", DeprecationWarning, stacklevel=2)
+            return function(*args, **kwargs)
+
+        return wrapper
+
+    return decorate

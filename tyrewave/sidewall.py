@@ -673,7 +673,7 @@ def dynamic_stiffness(omega, sidewall, *, theta=None, form="energy"):
     time convention ``exp(+i omega t)``; a loss factor enters as ``+i eta``.
     """
     w = _validate.frequency(omega)
-    t = equilibrium_angle(sidewall) if theta is None else float(_angle(theta))
+    t = _theta0(sidewall, theta)
     if form == "exact":
         warnings.warn("dynamic_stiffness(form='exact') is deprecated: it used the lumped equilibrium mass, now "
                       "form='equilibrium'; the default is the kinetic-energy mass form='energy'",
@@ -721,7 +721,8 @@ def own_resonance(sidewall, *, theta=None, form="energy"):
     return float(np.sqrt(K0 / dynamic_mass(t, sidewall, form=form)) / (2 * np.pi))
 
 
-def ring_frequency(sidewall, theta=None):
+@_validate.keyword_only("theta", ("sidewall", "theta"))
+def ring_frequency(sidewall, *, theta=None):
     """Ring frequency of the sidewall arc, P2 (28) [Hz]: ``(1 / (2 pi R)) sqrt(E_s / rho_s)``.
 
     Below it the curved, inextensible membrane model of this module holds;
@@ -736,16 +737,18 @@ def ring_frequency(sidewall, theta=None):
     sidewall : Sidewall
         The sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
         Uses E_s [N/m^2] (real part: no loss factor), rho_s [kg/m^3] and l_s [m].
-    theta : float, optional
+    theta : float, optional, keyword-only
         Half-angle of the sidewall arc [rad], in (0, pi/2]; by default the unloaded
-        equilibrium angle theta_0 of P2 (12) (:func:`equilibrium_angle`).
+        equilibrium angle theta_0 of P2 (12) (:func:`equilibrium_angle`). Passed
+        positionally, ``ring_frequency(sidewall, theta)``, it still works and warns
+        (``DeprecationWarning``; the positional form goes in the next release).
 
     Returns
     -------
     f_r : float
         Ring frequency [Hz], > 0.
     """
-    t = equilibrium_angle(sidewall) if theta is None else float(_angle(theta))
+    t = _theta0(sidewall, theta)
     return np.sqrt(sidewall.modulus / sidewall.density) / (2 * np.pi * arc_radius(t, sidewall))
 
 
@@ -817,7 +820,8 @@ def longitudinal_wavenumber(omega, sidewall):
     return outgoing_root(w * np.sqrt(sidewall.density / E))
 
 
-def longitudinal_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact"):
+@_validate.dropped_keyword("theta", "the in-plane rod does not depend on the sidewall's angle")
+def longitudinal_stiffness(omega, sidewall, *, kx=0.0, form="exact"):
     r"""In-plane input and transfer stiffness K_N, K_NT of the straightened sidewall, P2 (36), (61)-(63) [N/m^2].
 
     The rod of length l_s and thickness t_s fixed at the hub; ``kx`` is the belt
@@ -842,9 +846,6 @@ def longitudinal_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact")
         Angular frequency [rad/s], > 0.
     sidewall : Sidewall
         The sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
-    theta : float, optional
-        Accepted for a signature like its siblings' and not used: the in-plane rod
-        does not depend on the angle.
     kx : array_like, optional
         Wavenumber of the belt motion along the tyre [rad/m], real, scalar or
         broadcastable with omega: 0 (default) under a pad, where the belt moves in
@@ -863,6 +864,11 @@ def longitudinal_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact")
 
     Notes
     -----
+    Unlike its siblings this takes no ``theta``: the rod's E_s, t_s, rho_s and l_s do
+    not depend on the angle (the angle enters the transfer paths of
+    :func:`straight_stiffness` as cos^2 theta_0 only). The ``theta=`` it once accepted and
+    ignored still passes, with a ``DeprecationWarning`` (removed in the next release).
+
     Errata ``P2-eq57-oblique`` (the printed edge force of the oblique waves) and
     ``P2-eq61-symbol`` ((61) prints k_t for k_L, (62) omega_2 for omega^2).
     Time convention ``exp(+i omega t)``, waves ``exp(-i k y)``
@@ -1306,7 +1312,8 @@ def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", ben
 
 
 # ------------------------------------------------------------------ which model holds, and P2's own choice above
-def above_ring_frequency(omega, sidewall, theta=None):
+@_validate.keyword_only("theta", ("omega", "sidewall", "theta"))
+def above_ring_frequency(omega, sidewall, *, theta=None):
     """Which sidewall model holds at each frequency: the one switch between P2 section 2 and section 3.
 
     Parameters
@@ -1314,8 +1321,10 @@ def above_ring_frequency(omega, sidewall, theta=None):
     omega : array_like
         Angular frequency [rad/s], ``>= 0``.
     sidewall : Sidewall
-    theta : float, optional
-        Sidewall angle [rad]; theta_0 by default (it sets the arc radius of the ring frequency).
+        The sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
+    theta : float, optional, keyword-only
+        Sidewall angle [rad], in (0, pi/2]; theta_0 by default (it sets the arc radius of the
+        ring frequency). Passed positionally it still works and warns (``DeprecationWarning``).
 
     Returns
     -------
@@ -1327,7 +1336,7 @@ def above_ring_frequency(omega, sidewall, theta=None):
         (:func:`dynamic_stiffness`).
     """
     w = _validate.frequency(omega)
-    return w >= 2 * np.pi * ring_frequency(sidewall, theta)
+    return w >= 2 * np.pi * ring_frequency(sidewall, theta=theta)
 
 
 def tension_limit_stiffness(omega, sidewall, *, belt_wave_speed=BELT_WAVE_SPEED, theta=None):
