@@ -432,3 +432,40 @@ def test_tension_limit_stiffness_is_the_straight_sidewall_under_a_100_m_per_s_be
     t = 0.8
     assert_allclose(np.stack(sw.tension_limit_stiffness(w, S, belt_wave_speed=60.0, theta=t)),
                     np.stack(sw.straight_stiffness(w, S, theta=t, kx=w / 60.0, bending=False)))
+
+
+@pytest.mark.parametrize("form", ["energy", "equilibrium", "paper"])
+@pytest.mark.parametrize("s", [S, SIDEWALL_FIG7], ids=["table1", "fig7"])
+def test_own_resonance_in_a_form_is_the_zero_of_that_forms_dynamic_stiffness(form, s):
+    # form names K_s as dynamic_stiffness does: for "paper" the printed (26) + (18) with the printed mass of (27),
+    # not the exact (25) + (17) on the printed mass
+    f0 = sw.own_resonance(s, form=form)
+    assert abs(sw.dynamic_stiffness(2 * np.pi * f0, s, form=form).real) < 1e-9 * abs(sw.dynamic_stiffness(0.0, s))
+
+
+@pytest.mark.parametrize("mass_form", ["energy", "equilibrium", "paper"])
+def test_own_resonance_with_a_mass_form_keeps_the_static_stiffness_as_the_winkler_resonance_does(mass_form):
+    from tyrewave import coupled
+    from tyrewave.parameters import TABLE_1
+
+    # both are the static K_s(0) of (25) + (17) on a mass: one sidewall's, or the belt's line mass b mu_x and its two
+    # sidewalls' (P2 (64)), so 1 / f_w^2 = 1 / f_w(massless sidewalls)^2 + 1 / f_own^2
+    f_own = sw.own_resonance(S, mass_form=mass_form)
+    f_w, f_w0 = coupled.winkler_resonance(TABLE_1, S, mass_form=mass_form), coupled.winkler_resonance(TABLE_1, S)
+    assert_allclose(1 / f_w**2, 1 / f_w0**2 + 1 / f_own**2, rtol=1e-12)
+    K0 = sw.dynamic_stiffness(0.0, S)  # the exact static stiffness (25) + (17), whatever the mass
+    assert abs((K0 - (2 * np.pi * f_own) ** 2 * sw.dynamic_mass(sw.equilibrium_angle(S), S, form=mass_form)).real) \
+        < 1e-9 * abs(K0)
+
+
+def test_own_resonance_forms_differ_for_the_printed_27_only_through_its_static_stiffness():
+    assert sw.own_resonance(S, form="paper") != sw.own_resonance(S, mass_form="paper")
+    for form in ("energy", "equilibrium"):
+        assert sw.own_resonance(S, form=form) == sw.own_resonance(S, mass_form=form)
+    assert sw.own_resonance(S) == sw.own_resonance(S, form="energy")
+    with pytest.raises(ValueError, match="not both"):
+        sw.own_resonance(S, form="paper", mass_form="paper")
+    with pytest.raises(ValueError, match="mass_form must be one of"):
+        sw.own_resonance(S, mass_form="printed")
+    with pytest.raises(ValueError, match="form must be"):
+        sw.own_resonance(S, form="printed")

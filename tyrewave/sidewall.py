@@ -536,6 +536,10 @@ def _energy_mass_coefficient(t):
     return np.where(t < _SERIES_BELOW, series, closed)
 
 
+#: The forms of the sidewall's dynamic mass (:func:`dynamic_mass`) and of K_s below the ring frequency.
+_MASS_FORMS = ("energy", "equilibrium", "paper")
+
+
 def dynamic_mass(theta, sidewall, *, form="energy"):
     r"""Dynamic mass of one sidewall per unit length of belt, as the belt edge feels it [kg/m].
 
@@ -689,15 +693,20 @@ def dynamic_stiffness(omega, sidewall, *, theta=None, form="energy"):
     return K - w**2 * dynamic_mass(t, sidewall, form=form)
 
 
-def own_resonance(sidewall, *, theta=None, form="energy"):
-    r"""The sidewall's own resonance below its ring frequency [Hz]: where K_s of (27) passes through zero.
+def own_resonance(sidewall, *, theta=None, form=None, mass_form=None):
+    r"""The sidewall's own resonance below its ring frequency [Hz]: where Re K_s of (27) passes through zero.
 
-    ``(1 / 2 pi) sqrt(Re K_s(0) / m_dyn)``, the static stiffness (25) + (17) on the
-    dynamic mass in ``form`` (:func:`dynamic_mass`); the dip of P2 Figures 7 and 8.
+    K_s is linear in omega^2 (:func:`dynamic_stiffness`), so its real part passes through
+    zero at
 
     .. math::
 
-        f_s = \frac{1}{2\pi}\sqrt{\frac{\mathrm{Re}\,(K_b + K_T)}{m_{dyn}}}
+        f_s = \frac{1}{2\pi}\sqrt{\frac{\mathrm{Re}\,K_s(0)}{m_{dyn}}}
+
+    the dip of P2 Figures 7 and 8. ``form`` names K_s as :func:`dynamic_stiffness` does,
+    its static stiffness and its mass together; ``mass_form`` keeps the static stiffness
+    (25) + (17) and changes the mass alone, as :func:`tyrewave.coupled.winkler_resonance`
+    does for the belt in P2 (64).
 
     Parameters
     ----------
@@ -706,19 +715,46 @@ def own_resonance(sidewall, *, theta=None, form="energy"):
     theta : float, optional
         Half-angle of the sidewall arc [rad], in (0, pi/2]; by default the unloaded
         equilibrium angle theta_0 of P2 (12) (:func:`equilibrium_angle`).
-    form : {"energy", "equilibrium", "paper"}
-        The dynamic mass (:func:`dynamic_mass`); the stiffness is (25) + (17) in
-        every form (also for ``"paper"``, whose :func:`dynamic_stiffness` uses the
-        small-angle (26) + (18)).
+    form : {"energy", "equilibrium", "paper"}, optional
+        The K_s of :func:`dynamic_stiffness` in that form: the zero of
+        ``Re dynamic_stiffness(omega, sidewall, form=form)``. ``"energy"`` (the default)
+        and ``"equilibrium"``: (25) + (17) on the mass of :func:`dynamic_mass` in that
+        form; ``"paper"``: (27) as printed, the small-angle (26) + (18) on the printed mass.
+    mass_form : {"energy", "equilibrium", "paper"}, optional
+        Instead of ``form``: the static stiffness (25) + (17) kept, on the dynamic mass of
+        :func:`dynamic_mass` in that form (what the mass alone moves; for ``"energy"`` and
+        ``"equilibrium"`` the same as ``form``).
 
     Returns
     -------
     f : float
-        Frequency [Hz] at which ``Re K_s`` of that mass passes through zero.
+        Frequency [Hz] at which ``Re K_s`` passes through zero.
+
+    Raises
+    ------
+    ValueError
+        If both ``form`` and ``mass_form`` are given, or either is not one of the three.
+
+    Notes
+    -----
+    Until tyrewave 0.1 ``form="paper"`` meant what ``mass_form="paper"`` means now: the
+    exact static stiffness (25) + (17) on the printed mass of (27), which is the zero of no
+    K_s the package computes (for the sidewall of P2 Figure 7, 139.5 Hz against 139.0 Hz
+    for (27) as printed). The two differ only through the static stiffness, the printed
+    (26), (18) against (25), (17).
     """
     t = _theta0(sidewall, theta)
-    K0 = float(np.real(dynamic_stiffness(0.0, sidewall, theta=t)))
-    return float(np.sqrt(K0 / dynamic_mass(t, sidewall, form=form)) / (2 * np.pi))
+    if form is not None and mass_form is not None:
+        raise ValueError(f"own_resonance takes form (the K_s of dynamic_stiffness) or mass_form (the mass alone, "
+                         f"the stiffness (25) + (17) kept), not both; got form={form!r}, mass_form={mass_form!r}")
+    if mass_form is None:
+        form = "energy" if form is None else form
+        K0, mass = dynamic_stiffness(0.0, sidewall, theta=t, form=form), form
+    elif mass_form in _MASS_FORMS:
+        K0, mass = dynamic_stiffness(0.0, sidewall, theta=t), mass_form
+    else:
+        raise ValueError(f"mass_form must be one of {_MASS_FORMS}, got {mass_form!r}")
+    return float(np.sqrt(float(np.real(K0)) / dynamic_mass(t, sidewall, form=mass)) / (2 * np.pi))
 
 
 @_validate.keyword_only("theta", ("sidewall", "theta"))
