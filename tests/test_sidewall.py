@@ -3,6 +3,7 @@
 import inspect
 import warnings
 from dataclasses import replace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -47,6 +48,25 @@ def test_equilibrium_angle_balances_the_pressure():
         t0 = sw.equilibrium_angle(s)
         assert_allclose(t0 / np.cos(t0), s.length / s.width, rtol=1e-12)
         assert abs(sw.static_force(t0, s)) < 1e-9 * s.pressure * s.width
+
+
+@pytest.mark.parametrize("bad", [0.5, (S, SIDEWALL_FIG7), SimpleNamespace(length=np.array([0.1, 0.2]), width=0.16),
+                                 SimpleNamespace(length=0.1, width=0.0)], ids=["angle", "two", "array", "zero-width"])
+def test_equilibrium_angle_takes_one_sidewall_and_says_so(bad):
+    # a Sidewall holds scalars; what is not one sidewall gets a ValueError naming the parameter, not an
+    # AttributeError or numpy's "truth value of an array" from inside the root finder
+    with pytest.raises(ValueError, match="sidewall must be one Sidewall"):
+        sw.equilibrium_angle(bad)
+    with pytest.raises(ValueError, match="sidewall must be one Sidewall"):
+        sw.ring_frequency(bad)  # and so does every function taking theta_0 by default
+
+
+def test_angle_under_load_takes_one_force_and_says_so():
+    with pytest.raises(ValueError, match="force must be one static force"):
+        sw.angle_under_load(np.array([0.0, -1e4]), S)
+    with pytest.raises(ValueError, match="finite"):
+        sw.angle_under_load(np.nan, S)
+    assert sw.angle_under_load(np.float64(0.0), S) == sw.angle_under_load(0.0, S)
 
 
 def test_volume_is_stationary_at_the_equilibrium_angle():

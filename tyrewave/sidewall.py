@@ -236,15 +236,30 @@ def equilibrium_angle(sidewall):
     Parameters
     ----------
     sidewall : Sidewall
-        The sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
+        One sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
         Uses the arc length l_s [m] and the belt width b [m] (any ratio l_s / b > 0).
+        A Sidewall holds scalars, as every function of this module takes them: arrays go
+        in ``omega`` and ``theta``; for a sweep over sidewall parameters, call once per
+        sidewall (``dataclasses.replace(SIDEWALL_TABLE_1, length=...)``).
 
     Returns
     -------
     theta_0 : float
         Half-angle of the unloaded arc [rad], in (0, pi/2).
+
+    Raises
+    ------
+    ValueError
+        If ``sidewall`` is not one sidewall with a scalar, positive length and width.
     """
-    ratio = sidewall.length / sidewall.width
+    try:
+        ratio = float(sidewall.length) / float(sidewall.width)
+    except (AttributeError, TypeError, ValueError, ZeroDivisionError):
+        ratio = np.nan
+    if not (np.isfinite(ratio) and ratio > 0):
+        raise ValueError("sidewall must be one Sidewall (tyrewave.parameters.Sidewall) with a scalar length l_s > 0 "
+                         "and width b > 0 [m]; for several sidewalls call once for each; "
+                         f"got {type(sidewall).__name__} {sidewall!r:.80}")
     return brentq(lambda t: t / np.cos(t) - ratio, 1e-12, np.pi / 2 - 1e-15, xtol=1e-15, rtol=1e-15)
 
 
@@ -280,6 +295,13 @@ def angle_under_load(force, sidewall):
         If the pressure is not > 0 or ``force <= -P b``.
     """
     P, ls, b = sidewall.pressure, sidewall.length, sidewall.width
+    try:
+        force = float(force)
+    except (TypeError, ValueError):
+        raise ValueError(f"force must be one static force per length [N/m], a scalar (for several loads call once "
+                         f"for each), got {force!r}") from None
+    if not np.isfinite(force):
+        raise ValueError(f"force must be a finite static force per length [N/m], got {force!r}")
     if P <= 0:
         raise ValueError("angle_under_load needs pressure > 0 [Pa]")
     if force <= -P * b:
