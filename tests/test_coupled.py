@@ -466,3 +466,18 @@ def test_coupled_cut_ons_take_m_as_a_keyword_and_the_old_positional_call_warns()
     with pytest.warns(DeprecationWarning, match="as a keyword"):
         assert_allclose(coupled.cut_on_frequencies(TABLE_1, s, 0), coupled.cut_on_frequencies(TABLE_1, s, m=0))
     assert coupled.cut_on_frequency(TABLE_1, s) == coupled.cut_on_frequency(TABLE_1, s, m=0)
+
+
+# -- signatures: kx, the options, one route to the mobility -----------------------------------------
+
+
+@pytest.mark.parametrize("bad", ["fast", np.nan, np.inf, 1.0 + 2.0j, [100.0, None]])
+def test_a_bad_kx_is_named_kx(bad):
+    w = 2 * np.pi * np.array([500.0, 1000.0])
+    with pytest.raises(ValueError, match=r"^kx must be (real|finite) wavenumbers along the belt \[rad/m\]"):
+        coupled.sidewall_stiffness(w, TABLE_1, S, kx=bad)
+    with pytest.raises(ValueError, match=r"^kx must be"):
+        sw.straight_stiffness(w, S, kx=bad)  # and in the sidewall module, where every kx goes through k'
+    # a real kx of either sign is a trace wavenumber: the sidewall sees k_x^2
+    assert_allclose(coupled.sidewall_stiffness(w, TABLE_1, S, kx=-w / 100.0),
+                    coupled.sidewall_stiffness(w, TABLE_1, S, kx=w / 100.0))

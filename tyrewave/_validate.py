@@ -45,15 +45,28 @@ def sidewall_stiffness(value):
     return k
 
 
+def _finite_real(value, name, quantity):
+    """``value`` as a float array; ``ValueError`` naming ``name`` unless real (no imaginary part) and finite."""
+    try:
+        a = np.asarray(value)
+        if np.iscomplexobj(a) and np.any(a.imag != 0):
+            raise TypeError(name)
+        a = np.asarray(a.real if np.iscomplexobj(a) else a, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be real {quantity}, got {value!r}") from None
+    if np.any(~np.isfinite(a)):
+        raise ValueError(f"{name} must be finite {quantity}; got NaN or inf")
+    return a
+
+
 def position(x):
     """Distance along the belt [m]: finite real numbers."""
-    try:
-        xx = np.asarray(x, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"x must be real distances along the belt [m], got {x!r}") from None
-    if np.any(~np.isfinite(xx)):
-        raise ValueError("x must be finite distances along the belt [m]; got NaN or inf")
-    return xx
+    return _finite_real(x, "x", "distances along the belt [m]")
+
+
+def wavenumber(k, *, name="kx"):
+    """Wavenumber along the belt [rad/m] (a trace wavenumber k_x): finite real numbers, either sign."""
+    return _finite_real(k, name, "wavenumbers along the belt [rad/m]")
 
 
 #: The belt's dispersion forms: the foundation carried through the elimination of the rotation, or P1's.

@@ -375,7 +375,7 @@ def sidewall_stiffness(omega, belt, sidewall, *, m=0, kx=None, **options):
     and phases depend on it.
     """
     if kx is not None:
-        kx = _validate.position(kx)
+        kx = _validate.wavenumber(kx, name="kx")
     return _solve(omega, belt, sidewall, m, _options(options), kx=kx)[0]
 
 

@@ -819,7 +819,9 @@ def _normal_wavenumber(k, kx):
     """k' = sqrt(k^2 - k_x^2), P2 (59)-(61): the wavenumber across the sidewall of an oblique wave.
 
     The outgoing root (Im k' <= 0): where k_x > k the wave is evanescent, k' = -i sqrt(k_x^2 - k^2).
+    Every function taking ``kx`` comes through here: a k_x that is not real is a ValueError naming it.
     """
+    kx = _validate.wavenumber(kx, name="kx")
     return outgoing_root(np.sqrt(np.asarray(k, dtype=complex) ** 2 - kx**2))
 
 
