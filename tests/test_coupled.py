@@ -481,3 +481,92 @@ def test_a_bad_kx_is_named_kx(bad):
     # a real kx of either sign is a trace wavenumber: the sidewall sees k_x^2
     assert_allclose(coupled.sidewall_stiffness(w, TABLE_1, S, kx=-w / 100.0),
                     coupled.sidewall_stiffness(w, TABLE_1, S, kx=w / 100.0))
+
+
+#: One cheap call of every public function of coupled that takes ``**options``, with an unknown keyword added.
+_OPTION_CALLS = {
+    "sidewall_stiffness": lambda **kw: coupled.sidewall_stiffness(W[:3], TABLE_1, S, **kw),
+    "wavenumbers": lambda **kw: coupled.wavenumbers(W[:3], TABLE_1, S, **kw),
+    "transfer_mobility": lambda **kw: coupled.transfer_mobility(W[:3], TABLE_1, S, 0.1, **kw),
+    "input_mobility": lambda **kw: coupled.input_mobility(W[:3], TABLE_1, S, **kw),
+    "attenuation": lambda **kw: coupled.attenuation(W[:3], TABLE_1, S, **kw),
+    "band_attenuation": lambda **kw: coupled.band_attenuation(TABLE_1, S, 100.0, 200.0, n=3, **kw),
+    "input_accelerance": lambda **kw: coupled.input_accelerance(W[:3], TABLE_1, S, **kw),
+    "cut_on_frequencies": lambda **kw: coupled.cut_on_frequencies(TABLE_1, S, f_max=200.0, **kw),
+    "cut_on_frequency": lambda **kw: coupled.cut_on_frequency(TABLE_1, S, f_max=200.0, **kw),
+    "belt_sidewall_resonance": lambda **kw: coupled.belt_sidewall_resonance(TABLE_1, S, f_max=200.0, **kw),
+}
+
+
+def _takes_options(f):
+    import inspect
+
+    return any(p.kind is inspect.Parameter.VAR_KEYWORD for p in inspect.signature(f).parameters.values())
+
+
+def test_every_public_function_with_options_is_checked_here():
+    public = {name for name in coupled.__all__ if callable(getattr(coupled, name))
+              and not isinstance(getattr(coupled, name), type)}
+    assert {name for name in public if _takes_options(getattr(coupled, name))} == set(_OPTION_CALLS)
+
+
+@pytest.mark.parametrize("name", sorted(_OPTION_CALLS))
+def test_an_unknown_option_is_a_value_error_naming_it_and_the_valid_ones(name):
+    with pytest.raises(ValueError, match=rf"^{name}\(\) got unknown keyword\(s\) 'modle'; the valid ones are "
+                                         r"model, belt_wave_speed, bending, sidewall_form"):
+        _OPTION_CALLS[name](modle="above")
+
+
+@pytest.mark.parametrize("name", sorted(_OPTION_CALLS))
+def test_the_docstring_of_a_function_with_options_lists_them(name):
+    from dataclasses import fields
+
+    doc = getattr(coupled, name).__doc__
+    assert all(f"``{f.name}``" in doc for f in fields(coupled.Options)), name
+
+
+def test_options_annotate_an_optional_belt_wave_speed():
+    from typing import get_type_hints
+
+    assert get_type_hints(coupled.Options)["belt_wave_speed"] == float | None
+
+
+def test_cut_on_with_a_belt_wave_speed_is_where_that_models_root_passes_through_zero():
+    """The cut-on honours belt_wave_speed as wavenumbers does: the sidewall at k_x = omega / c_x, not at 0."""
+    c = 100.0
+    f_default = coupled.cut_on_frequency(TABLE_1, S, m=4)
+    f_c = coupled.cut_on_frequency(TABLE_1, S, m=4, belt_wave_speed=c)
+    assert f_c > sw.ring_frequency(S)  # where k_x matters: the straightened sidewall
+    assert abs(f_c / f_default - 1) > 0.1  # P2's choice moves this cut-on by a fifth
+    assert_allclose(coupled.cut_on_frequencies(TABLE_1, S, m=4, belt_wave_speed=c)[0], f_c)
+
+    def root_1(f, **kw):
+        return abs(coupled.wavenumbers(2 * np.pi * f, LOSSLESS_BELT, LOSSLESS_SIDEWALL, m=4, **kw)[0])
+
+    # the lossless root of the same model goes through k = 0 there, and not at the other model's cut-on
+    # (just above a cut-on k grows as the square root of the distance to it: 1e-9 of it gives a few per cent of k)
+    assert root_1(f_c * (1 + 1e-9), belt_wave_speed=c) < 1e-2 * root_1(f_c * 1.001, belt_wave_speed=c)
+    assert root_1(f_default * (1 + 1e-9), belt_wave_speed=c) > 0.5 * root_1(f_c * 1.001, belt_wave_speed=c)
+    # below the ring frequency the sidewall does not see k_x: the m = 0 cut-on stays
+    assert coupled.belt_sidewall_resonance(TABLE_1, S, belt_wave_speed=c) == coupled.belt_sidewall_resonance(TABLE_1, S)
+
+
+def test_the_mobility_has_one_route_and_the_attenuation_is_its_ratio(monkeypatch):
+    """input_mobility, transfer_mobility and attenuation (method="roots") reach P1 (34) through one function,
+    the modal mobility, on a sidewall solved once; a_3 / a_2 is exactly Y(x) / Y(0)."""
+    from tyrewave import crossbelt
+
+    x = np.pi * TABLE_1.radius
+    w = W[::15]
+    calls, solves = [], []
+    modal, solve = crossbelt.modal_mobility, coupled._solve
+    monkeypatch.setattr(crossbelt, "modal_mobility", lambda *a, **k: calls.append(k["m"]) or modal(*a, **k))
+    monkeypatch.setattr(coupled, "_solve", lambda *a, **k: solves.append(1) or solve(*a, **k))
+    ratio = coupled.attenuation(w, TABLE_1, S, method="roots")
+    assert calls == [0, 0] and len(solves) == 1  # both distances on one sidewall solution
+    Y0 = coupled.input_mobility(w, TABLE_1, S)
+    Yx = coupled.transfer_mobility(w, TABLE_1, S, x)
+    assert calls == [0, 0, 0, 0] and len(solves) == 3
+    np.testing.assert_array_equal(ratio, Yx / Y0)
+    assert_allclose(coupled.input_accelerance(w, TABLE_1, S, pad_mass=0.0),
+                    1j * w * Y0 / TABLE_1.width)  # no pad mass: the accelerance is i omega Y / b

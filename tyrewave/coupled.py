@@ -61,7 +61,7 @@ sidewalls there are a two-port between the belt and the hub (:func:`pad_stiffnes
 which gives the hub's acceleration (P2 (65)-(66)).
 """
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 from scipy.optimize import brentq
@@ -96,7 +96,10 @@ _JUMP = 4.0
 
 @dataclass(frozen=True, kw_only=True)
 class Options:
-    """How the sidewall enters the belt: the keyword arguments every function here accepts.
+    """How the sidewall enters the belt: the keyword arguments every function here with ``**options`` accepts.
+
+    A keyword that is neither one of these nor one of the function's own is a ValueError
+    naming it and the valid ones.
 
     model : {"switch", "below", "above"}
         The sidewall model (module docstring).
@@ -114,7 +117,7 @@ class Options:
     """
 
     model: str = "switch"
-    belt_wave_speed: float = None
+    belt_wave_speed: float | None = None
     bending: bool = True
     sidewall_form: str = "exact"
 
@@ -170,8 +173,22 @@ def at_pressure(belt, sidewall, pressure):
     return b, s
 
 
-def _options(options):
-    return options if isinstance(options, Options) else Options(**options)
+#: The keyword arguments of :class:`Options`, in their order.
+_OPTION_NAMES = tuple(f.name for f in fields(Options))
+
+
+def _options(options, function, also=()):
+    """:class:`Options` from the ``**options`` of the public ``function``; ValueError on an unknown key.
+
+    ``also`` names the keywords of ``function`` that pass through ``**options`` to another function
+    (``method``, ``f_max``, ...): they are valid there and are not options.
+    """
+    unknown = sorted(set(options) - set(_OPTION_NAMES) - set(also))
+    if unknown:
+        valid = ", ".join(_OPTION_NAMES) + " (tyrewave.coupled.Options)" + "".join(f", {a}" for a in also)
+        raise ValueError(f"{function}() got unknown keyword(s) {', '.join(map(repr, unknown))}; "
+                         f"the valid ones are {valid}")
+    return Options(**{k: v for k, v in options.items() if k in _OPTION_NAMES})
 
 
 def _passive(Ks):
@@ -360,7 +377,8 @@ def sidewall_stiffness(omega, belt, sidewall, *, m=0, kx=None, **options):
         ring frequency [rad/m], real (0: the belt moving in phase, as under a
         pad or at a cut-on); by default the belt wave's own (see :class:`Options`).
     **options
-        ``model``, ``belt_wave_speed``, ``bending``: see :class:`Options`.
+        ``model``, ``belt_wave_speed``, ``bending``, ``sidewall_form``: see :class:`Options`;
+        any other keyword is a ValueError that names it and these.
 
     Returns
     -------
@@ -376,7 +394,7 @@ def sidewall_stiffness(omega, belt, sidewall, *, m=0, kx=None, **options):
     """
     if kx is not None:
         kx = _validate.wavenumber(kx, name="kx")
-    return _solve(omega, belt, sidewall, m, _options(options), kx=kx)[0]
+    return _solve(omega, belt, sidewall, m, _options(options, "sidewall_stiffness"), kx=kx)[0]
 
 
 def wavenumbers(omega, belt, sidewall, *, m=0, **options):
@@ -399,7 +417,8 @@ def wavenumbers(omega, belt, sidewall, *, m=0, **options):
     m : int, optional
         Cross-belt mode order, >= 0 (0, the default: the line-excited belt).
     **options
-        ``model``, ``belt_wave_speed``, ``bending``, ``sidewall_form``: see :class:`Options`.
+        ``model``, ``belt_wave_speed``, ``bending``, ``sidewall_form``: see :class:`Options`;
+        any other keyword is a ValueError that names it and these.
 
     Returns
     -------
@@ -407,7 +426,7 @@ def wavenumbers(omega, belt, sidewall, *, m=0, **options):
         Root 1 (``k[..., 0]``, the travelling wave above the cut-on) and root 2
         (``k[..., 1]``, the near field) [rad/m], outgoing roots (``Im k <= 0``).
     """
-    Ks = sidewall_stiffness(omega, belt, sidewall, m=m, **options)
+    Ks = _solve(omega, belt, sidewall, m, _options(options, "wavenumbers"))[0]
     return _belt.wavenumbers(omega, belt, m=m, sidewall_stiffness=Ks)
 
 
@@ -494,7 +513,8 @@ def transfer_mobility(omega, belt, sidewall, x, *, m=0, method="roots", **option
         solution above the ring frequency, some 20 ms a frequency. Below the
         ring frequency the sidewall does not depend on k and both are (34).
     **options
-        See :class:`Options` (``belt_wave_speed`` only with ``"roots"``).
+        ``model``, ``belt_wave_speed`` (only with ``"roots"``), ``bending``, ``sidewall_form``:
+        see :class:`Options`; any other keyword is a ValueError that names it and these.
 
     Returns
     -------
@@ -502,15 +522,27 @@ def transfer_mobility(omega, belt, sidewall, x, *, m=0, method="roots", **option
         ``b w_dot_m(x) / F_0`` [m s^-1 / (N m^-1)] under ``exp(+i omega t)``
         (velocity ``i omega w``).
     """
+    return _mobility(omega, belt, sidewall, m, [x], method, _options(options, "transfer_mobility"))[..., 0]
+
+
+def _mobility(omega, belt, sidewall, m, xs, method, opt):
+    """The modal mobility of the belt on its sidewalls at the distances xs, by either method.
+
+    The one route to it (:func:`transfer_mobility`, :func:`input_mobility`, :func:`attenuation`):
+    shape omega.shape + (len(xs),), the sidewall solved once for all the distances.
+    """
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
-    opt = _options(options)
     if method == "roots":
-        Ks = sidewall_stiffness(omega, belt, sidewall, m=m, **options)
-        return _crossbelt.modal_mobility(omega, belt, x, m=m, sidewall_stiffness=Ks)
+        return _roots_mobility(omega, belt, m, xs, _solve(omega, belt, sidewall, m, opt)[0])
     if opt.belt_wave_speed is not None:
         raise ValueError("belt_wave_speed applies to method='roots'; the integral takes the sidewall at every k")
-    return _mobility_integral(omega, belt, sidewall, m, [x], opt)[..., 0]
+    return _mobility_integral(omega, belt, sidewall, m, xs, opt)
+
+
+def _roots_mobility(omega, belt, m, xs, Ks):
+    """P1 (34), (47)-(49) with the roots of mode m on the given K_s, at the distances xs: omega.shape + (len(xs),)."""
+    return np.stack([_crossbelt.modal_mobility(omega, belt, x, m=m, sidewall_stiffness=Ks) for x in xs], axis=-1)
 
 
 def _mobility_integral(omega, belt, sidewall, m, xs, opt):
@@ -521,9 +553,7 @@ def _mobility_integral(omega, belt, sidewall, m, xs, opt):
     out = np.empty(w.shape + (len(xs),), dtype=complex)
     below = ~above
     if np.any(below):  # the curved sidewall does not depend on k: (34) is exact
-        Ks = _sidewall.dynamic_stiffness(w[below], sidewall)
-        out[below] = np.stack([_crossbelt.modal_mobility(w[below], belt, x, m=m, sidewall_stiffness=Ks)
-                               for x in xs], axis=-1)
+        out[below] = _roots_mobility(w[below], belt, m, xs, _sidewall.dynamic_stiffness(w[below], sidewall))
     flat = out.reshape(-1, len(xs))
     for i in np.flatnonzero(above.ravel()):
         flat[i] = _integral_mobility(float(w.ravel()[i]), belt, sidewall, m, xs, opt)
@@ -549,7 +579,8 @@ def input_mobility(omega, belt, sidewall, *, m=0, method="roots", **options):
     method : {"roots", "integral"}, optional
         As for :func:`transfer_mobility`; ``"roots"`` by default.
     **options
-        See :class:`Options` (``belt_wave_speed`` only with ``"roots"``).
+        ``model``, ``belt_wave_speed`` (only with ``"roots"``), ``bending``, ``sidewall_form``:
+        see :class:`Options`; any other keyword is a ValueError that names it and these.
 
     Returns
     -------
@@ -558,7 +589,7 @@ def input_mobility(omega, belt, sidewall, *, m=0, method="roots", **options):
         for m > 0). The phase of +90 deg of a stiffness is that of
         ``exp(+i omega t)``.
     """
-    return transfer_mobility(omega, belt, sidewall, 0.0, m=m, method=method, **options)
+    return _mobility(omega, belt, sidewall, m, [0.0], method, _options(options, "input_mobility"))[..., 0]
 
 
 def winkler_resonance(belt, sidewall, *, mass_form=None):
@@ -611,7 +642,9 @@ def cut_on_frequencies(belt, sidewall, *, m=0, f_max=2.0e4, first=False, **optio
 
     As :func:`tyrewave.crossbelt.cut_on_frequencies`, with K_s a function of
     frequency: at k = 0 the belt moves in phase along x, so the sidewall is
-    taken at k_x = 0 (exact at a cut-on). Sign changes of the constant term
+    taken at k_x = 0 (exact at a cut-on), unless ``belt_wave_speed`` fixes k_x =
+    omega / c_x as it does for :func:`wavenumbers`, whose roots with the same options
+    then pass through k = 0 at the frequencies returned. Sign changes of the constant term
     that are poles of K_s (the sidewall's own resonances above the ring
     frequency) or the switch between the models are not roots and are dropped.
 
@@ -634,8 +667,9 @@ def cut_on_frequencies(belt, sidewall, *, m=0, f_max=2.0e4, first=False, **optio
     first : bool
         Stop at the first root.
     **options
-        ``model``, ``bending``, ``sidewall_form`` (:class:`Options`);
-        ``belt_wave_speed`` is ignored (k_x = 0 at a cut-on).
+        ``model``, ``belt_wave_speed``, ``bending``, ``sidewall_form``: see :class:`Options`
+        (without ``belt_wave_speed`` the sidewall is taken at k_x = 0, the self-consistent
+        trace wavenumber at a cut-on); any other keyword is a ValueError that names it and these.
 
     Returns
     -------
@@ -643,12 +677,13 @@ def cut_on_frequencies(belt, sidewall, *, m=0, f_max=2.0e4, first=False, **optio
         Ascending [Hz]. For m = 0 the first is the belt/sidewall resonance, the
         frequency below which no energy propagates along the belt.
     """
-    opt = replace(_options(options), belt_wave_speed=None)
+    opt = _options(options, "cut_on_frequencies")
     b, s = _lossless(belt, sidewall)
     m = _validate.mode_order(m)
     def const(f):
         w = 2 * np.pi * np.atleast_1d(np.asarray(f, dtype=float))
-        Ks, _ = _solve(w, b, s, m, opt, kx=np.zeros(w.shape))
+        # k_x = 0 at a cut-on; with a belt wave speed, _above takes k_x = omega / c_x
+        Ks, _ = _solve(w, b, s, m, opt, kx=None if opt.belt_wave_speed is not None else np.zeros(w.shape))
         return np.real(_belt.dispersion_coefficients(w, b, m=m, sidewall_stiffness=Ks.real)[2])
 
     f = np.geomspace(0.5, f_max, 6000)
@@ -679,14 +714,16 @@ def cut_on_frequency(belt, sidewall, *, m=0, **options):
     m : int, optional
         Cross-belt mode order, >= 0 (0 by default).
     **options
-        ``f_max`` [Hz] and the keywords of :class:`Options`, as for
-        :func:`cut_on_frequencies`.
+        ``f_max`` [Hz] as for :func:`cut_on_frequencies`, and the options ``model``,
+        ``belt_wave_speed``, ``bending``, ``sidewall_form`` (:class:`Options`), passed on to
+        it; any other keyword is a ValueError that names it and these.
 
     Returns
     -------
     f : float
         The cut-on frequency [Hz], or NaN if the mode does not cut on below ``f_max``.
     """
+    _options(options, "cut_on_frequency", also=("f_max",))
     f = cut_on_frequencies(belt, sidewall, m=m, first=True, **options)
     return float(f[0]) if f.size else np.nan
 
@@ -705,7 +742,9 @@ def belt_sidewall_resonance(belt, sidewall, **options):
     sidewall : Sidewall
         The sidewall of P2 (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
     **options
-        As for :func:`cut_on_frequency`.
+        ``f_max`` [Hz] and the options ``model``, ``belt_wave_speed``, ``bending``,
+        ``sidewall_form`` (:class:`Options`), as for :func:`cut_on_frequency`; any other
+        keyword is a ValueError that names it and these.
 
     Returns
     -------
@@ -713,6 +752,7 @@ def belt_sidewall_resonance(belt, sidewall, **options):
         The m = 0 cut-on [Hz] (NaN if none below ``f_max``); :func:`winkler_resonance`
         with ``mass_form="energy"`` is its closed form below the ring frequency.
     """
+    _options(options, "belt_sidewall_resonance", also=("f_max",))
     return cut_on_frequency(belt, sidewall, m=0, **options)
 
 
@@ -777,7 +817,8 @@ def attenuation(omega, belt, sidewall, *, distance=None, method="integral", **op
         (the coupled chapter compares them), so the exact integral is the
         default; ``"roots"`` is the fast approximation the explorers use.
     **options
-        See :class:`Options`.
+        ``model``, ``belt_wave_speed`` (only with ``"roots"``), ``bending``, ``sidewall_form``:
+        see :class:`Options`; any other keyword is a ValueError that names it and these.
 
     Returns
     -------
@@ -786,17 +827,8 @@ def attenuation(omega, belt, sidewall, *, distance=None, method="integral", **op
     """
     x = np.pi * belt.radius if distance is None else _validate.position(distance)
     omega = _validate.frequency(omega, allow_zero=False)
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
-    if method == "integral":
-        opt = _options(options)
-        if opt.belt_wave_speed is not None:
-            raise ValueError("belt_wave_speed applies to method='roots'; the integral takes the sidewall at every k")
-        Y = _mobility_integral(omega, belt, sidewall, 0, [0.0, x], opt)
-        return Y[..., 1] / Y[..., 0]
-    Ks = sidewall_stiffness(omega, belt, sidewall, **options)
-    Y0 = _belt.input_mobility(omega, belt, sidewall_stiffness=Ks)
-    return _belt.transfer_mobility(omega, belt, x, sidewall_stiffness=Ks) / Y0
+    Y = _mobility(omega, belt, sidewall, 0, [0.0, x], method, _options(options, "attenuation"))
+    return Y[..., 1] / Y[..., 0]
 
 
 def band_attenuation(belt, sidewall, f_low, f_high, *, n=60, **kwargs):
@@ -820,13 +852,16 @@ def band_attenuation(belt, sidewall, f_low, f_high, *, n=60, **kwargs):
     n : int, optional
         Number of frequencies f_j, geometrically spaced from f_low to f_high; 60 by default.
     **kwargs
-        ``distance``, ``method`` and the keywords of :class:`Options`, as for :func:`attenuation`.
+        ``distance`` and ``method`` as for :func:`attenuation`, and the options ``model``,
+        ``belt_wave_speed`` (only with ``method="roots"``), ``bending``, ``sidewall_form``
+        (:class:`Options`); any other keyword is a ValueError that names it and these.
 
     Returns
     -------
     float
         The geometric mean of |a_3 / a_2| [-], > 0.
     """
+    _options(kwargs, "band_attenuation", also=("distance", "method"))
     f_low, f_high = float(f_low), float(f_high)
     if not (np.isfinite(f_low) and np.isfinite(f_high) and 0 < f_low < f_high):
         raise ValueError(f"the band must satisfy 0 < f_low < f_high [Hz], got {f_low!r}, {f_high!r}")
@@ -1053,7 +1088,9 @@ def input_accelerance(omega, belt, sidewall, *, pad_mass=PAD_MASS, pad_diameter=
     pad_diameter : float, optional
         Diameter b_p of the pad [m], > 0; the rig's :data:`PAD_DIAMETER` = 0.15 m by default.
     **options
-        ``method`` and the keywords of :class:`Options`, as for :func:`input_mobility`.
+        ``method`` as for :func:`input_mobility`, and the options ``model``, ``belt_wave_speed``
+        (only with ``method="roots"``), ``bending``, ``sidewall_form`` (:class:`Options`); any
+        other keyword is a ValueError that names it and these.
 
     Returns
     -------
@@ -1061,12 +1098,14 @@ def input_accelerance(omega, belt, sidewall, *, pad_mass=PAD_MASS, pad_diameter=
         a / F [m s^-2 / N], 0 at omega = 0; ``i omega`` times the receptance,
         under ``exp(+i omega t)``.
     """
+    method = options.pop("method", "roots")
+    opt = _options(options, "input_accelerance", also=("method",))
     mp = float(pad_mass)
     if not np.isfinite(mp) or mp < 0:
         raise ValueError(f"pad_mass must be a mass >= 0 [kg], got {pad_mass!r}")
     w = _validate.frequency(omega)
     extra = max(mp - belt.mass_per_area * belt.width * _pad(pad_diameter), 0.0)
-    Y = input_mobility(w, belt, sidewall, **options) / belt.width
+    Y = _mobility(w, belt, sidewall, 0, [0.0], method, opt)[..., 0] / belt.width
     with np.errstate(divide="ignore", invalid="ignore"):
         A = 1j * w / (1.0 / Y + 1j * w * extra)
     return np.where(w == 0, 0.0, A)
