@@ -759,11 +759,10 @@ def own_resonance(sidewall, *, theta=None, form=None, mass_form=None):
 
     Notes
     -----
-    Until tyrewave 0.1 ``form="paper"`` meant what ``mass_form="paper"`` means now: the
-    exact static stiffness (25) + (17) on the printed mass of (27), which is the zero of no
-    K_s the package computes (for the sidewall of P2 Figure 7, 139.5 Hz against 139.0 Hz
-    for (27) as printed). The two differ only through the static stiffness, the printed
-    (26), (18) against (25), (17).
+    In tyrewave 0.1.0 ``form="paper"`` meant what ``mass_form="paper"`` means now: the exact
+    static stiffness (25) + (17) on the printed mass of (27), the zero of no K_s that
+    :func:`dynamic_stiffness` computes. The two differ only through the static stiffness,
+    the printed (26), (18) against (25), (17).
     """
     t = _theta0(sidewall, theta)
     if form is not None and mass_form is not None:
