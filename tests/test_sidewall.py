@@ -1,11 +1,14 @@
 """The sidewall below its ring frequency, P2 section 2."""
 
+import inspect
+import warnings
 from dataclasses import replace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 import sympy as sp
-from numpy.testing import assert_allclose
+from numpy.testing import assert_allclose, assert_array_equal
 from scipy.integrate import quad
 
 from tyrewave import BAR, derivations, sidewall as sw
@@ -45,6 +48,25 @@ def test_equilibrium_angle_balances_the_pressure():
         t0 = sw.equilibrium_angle(s)
         assert_allclose(t0 / np.cos(t0), s.length / s.width, rtol=1e-12)
         assert abs(sw.static_force(t0, s)) < 1e-9 * s.pressure * s.width
+
+
+@pytest.mark.parametrize("bad", [0.5, (S, SIDEWALL_FIG7), SimpleNamespace(length=np.array([0.1, 0.2]), width=0.16),
+                                 SimpleNamespace(length=0.1, width=0.0)], ids=["angle", "two", "array", "zero-width"])
+def test_equilibrium_angle_takes_one_sidewall_and_says_so(bad):
+    # a Sidewall holds scalars; what is not one sidewall gets a ValueError naming the parameter, not an
+    # AttributeError or numpy's "truth value of an array" from inside the root finder
+    with pytest.raises(ValueError, match="sidewall must be one Sidewall"):
+        sw.equilibrium_angle(bad)
+    with pytest.raises(ValueError, match="sidewall must be one Sidewall"):
+        sw.ring_frequency(bad)  # and so does every function taking theta_0 by default
+
+
+def test_angle_under_load_takes_one_force_and_says_so():
+    with pytest.raises(ValueError, match="force must be one static force"):
+        sw.angle_under_load(np.array([0.0, -1e4]), S)
+    with pytest.raises(ValueError, match="finite"):
+        sw.angle_under_load(np.nan, S)
+    assert sw.angle_under_load(np.float64(0.0), S) == sw.angle_under_load(0.0, S)
 
 
 def test_volume_is_stationary_at_the_equilibrium_angle():
@@ -388,9 +410,39 @@ def test_above_ring_frequency_keeps_the_shape(omega):
 def test_above_ring_frequency_follows_the_angle():
     t = 1.3 * sw.equilibrium_angle(S)
     w = 2 * np.pi * np.geomspace(10.0, 5e3, 50)
-    assert_allclose(sw.above_ring_frequency(w, S, t), w >= 2 * np.pi * sw.ring_frequency(S, t))
+    assert_allclose(sw.above_ring_frequency(w, S, theta=t), w >= 2 * np.pi * sw.ring_frequency(S, theta=t))
     with pytest.raises(ValueError):
         sw.above_ring_frequency(-1.0, S)
+
+
+def test_theta_is_keyword_only_for_the_ring_frequency_and_the_switch_and_the_positional_form_warns():
+    t = 1.3 * sw.equilibrium_angle(S)
+    w = 2 * np.pi * np.geomspace(10.0, 5e3, 50)
+    with pytest.warns(DeprecationWarning, match="theta as a positional argument"):
+        old = sw.ring_frequency(S, t)
+    assert old == sw.ring_frequency(S, theta=t) != sw.ring_frequency(S)
+    with pytest.warns(DeprecationWarning, match="theta as a positional argument"):
+        old_mask = sw.above_ring_frequency(w, S, t)
+    assert_array_equal(old_mask, sw.above_ring_frequency(w, S, theta=t))
+    assert not np.array_equal(old_mask, sw.above_ring_frequency(w, S))  # the angle does move the switch here
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the keyword and the default forms do not warn
+        sw.ring_frequency(S, theta=t), sw.ring_frequency(S), sw.above_ring_frequency(w, S, theta=t)
+    for f in (sw.ring_frequency, sw.above_ring_frequency):
+        assert inspect.signature(f).parameters["theta"].kind is inspect.Parameter.KEYWORD_ONLY
+
+
+def test_longitudinal_stiffness_takes_no_angle_and_the_old_keyword_warns():
+    # the in-plane rod (E_s, t_s, rho_s, l_s) does not depend on the angle: theta was accepted and ignored
+    assert "theta" not in inspect.signature(sw.longitudinal_stiffness).parameters
+    kx = W / 100.0
+    with pytest.warns(DeprecationWarning, match="theta is not used"):
+        old = sw.longitudinal_stiffness(W, S, theta=0.3, kx=kx)
+    new = sw.longitudinal_stiffness(W, S, kx=kx)
+    assert_array_equal(old[0], new[0])
+    assert_array_equal(old[1], new[1])
+    with pytest.raises(TypeError):
+        sw.longitudinal_stiffness(W, S, thetaa=0.3)  # any other keyword is still an error
 
 
 def test_tension_limit_stiffness_is_the_straight_sidewall_under_a_100_m_per_s_belt_wave():
@@ -400,3 +452,40 @@ def test_tension_limit_stiffness_is_the_straight_sidewall_under_a_100_m_per_s_be
     t = 0.8
     assert_allclose(np.stack(sw.tension_limit_stiffness(w, S, belt_wave_speed=60.0, theta=t)),
                     np.stack(sw.straight_stiffness(w, S, theta=t, kx=w / 60.0, bending=False)))
+
+
+@pytest.mark.parametrize("form", ["energy", "equilibrium", "paper"])
+@pytest.mark.parametrize("s", [S, SIDEWALL_FIG7], ids=["table1", "fig7"])
+def test_own_resonance_in_a_form_is_the_zero_of_that_forms_dynamic_stiffness(form, s):
+    # form names K_s as dynamic_stiffness does: for "paper" the printed (26) + (18) with the printed mass of (27),
+    # not the exact (25) + (17) on the printed mass
+    f0 = sw.own_resonance(s, form=form)
+    assert abs(sw.dynamic_stiffness(2 * np.pi * f0, s, form=form).real) < 1e-9 * abs(sw.dynamic_stiffness(0.0, s))
+
+
+@pytest.mark.parametrize("mass_form", ["energy", "equilibrium", "paper"])
+def test_own_resonance_with_a_mass_form_keeps_the_static_stiffness_as_the_winkler_resonance_does(mass_form):
+    from tyrewave import coupled
+    from tyrewave.parameters import TABLE_1
+
+    # both are the static K_s(0) of (25) + (17) on a mass: one sidewall's, or the belt's line mass b mu_x and its two
+    # sidewalls' (P2 (64)), so 1 / f_w^2 = 1 / f_w(massless sidewalls)^2 + 1 / f_own^2
+    f_own = sw.own_resonance(S, mass_form=mass_form)
+    f_w, f_w0 = coupled.winkler_resonance(TABLE_1, S, mass_form=mass_form), coupled.winkler_resonance(TABLE_1, S)
+    assert_allclose(1 / f_w**2, 1 / f_w0**2 + 1 / f_own**2, rtol=1e-12)
+    K0 = sw.dynamic_stiffness(0.0, S)  # the exact static stiffness (25) + (17), whatever the mass
+    assert abs((K0 - (2 * np.pi * f_own) ** 2 * sw.dynamic_mass(sw.equilibrium_angle(S), S, form=mass_form)).real) \
+        < 1e-9 * abs(K0)
+
+
+def test_own_resonance_forms_differ_for_the_printed_27_only_through_its_static_stiffness():
+    assert sw.own_resonance(S, form="paper") != sw.own_resonance(S, mass_form="paper")
+    for form in ("energy", "equilibrium"):
+        assert sw.own_resonance(S, form=form) == sw.own_resonance(S, mass_form=form)
+    assert sw.own_resonance(S) == sw.own_resonance(S, form="energy")
+    with pytest.raises(ValueError, match="not both"):
+        sw.own_resonance(S, form="paper", mass_form="paper")
+    with pytest.raises(ValueError, match="mass_form must be one of"):
+        sw.own_resonance(S, mass_form="printed")
+    with pytest.raises(ValueError, match="form must be"):
+        sw.own_resonance(S, form="printed")

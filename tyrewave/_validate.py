@@ -80,6 +80,20 @@ def sidewall_stiffness(value):
     return k
 
 
+def _finite_real(value, name, quantity):
+    """``value`` as a float array; ``ValueError`` naming ``name`` unless real (no imaginary part) and finite."""
+    try:
+        a = np.asarray(value)
+        if np.iscomplexobj(a) and np.any(a.imag != 0):
+            raise TypeError(name)
+        a = np.asarray(a.real if np.iscomplexobj(a) else a, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be real {quantity}, got {value!r}") from None
+    if np.any(~np.isfinite(a)):
+        raise ValueError(f"{name} must be finite {quantity}; got NaN or inf")
+    return a
+
+
 def position(x):
     """Distance along the belt: finite real numbers (``ValueError`` otherwise).
 
@@ -93,13 +107,25 @@ def position(x):
     ndarray of float, shape of x
         x [m].
     """
-    try:
-        xx = np.asarray(x, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"x must be real distances along the belt [m], got {x!r}") from None
-    if np.any(~np.isfinite(xx)):
-        raise ValueError("x must be finite distances along the belt [m]; got NaN or inf")
-    return xx
+    return _finite_real(x, "x", "distances along the belt [m]")
+
+
+def wavenumber(k, *, name="kx"):
+    """Wavenumber along the belt (a trace wavenumber k_x): finite real numbers, either sign.
+
+    Parameters
+    ----------
+    k : array_like
+        Wavenumber [rad/m].
+    name : str, optional
+        The parameter's name, for the error message.
+
+    Returns
+    -------
+    ndarray of float, shape of k
+        k [rad/m].
+    """
+    return _finite_real(k, name, "wavenumbers along the belt [rad/m]")
 
 
 #: The belt's dispersion forms: the foundation carried through the elimination of the rotation, or P1's.
@@ -170,6 +196,38 @@ def keyword_only(name, legacy):
                           "keyword (the positional form will be removed in the next release)",
                           DeprecationWarning, stacklevel=2)
             return function(**old, **kwargs)
+
+        return wrapper
+
+    return decorate
+
+
+def dropped_keyword(name, reason):
+    """Decorator: the keyword ``name``, accepted and never used, is dropped; calls that pass it work and warn.
+
+    Parameters
+    ----------
+    name : str
+        The keyword the function no longer takes (``"theta"``).
+    reason : str
+        Why it is not used, for the warning (``"the in-plane rod does not depend on the angle"``).
+
+    Returns
+    -------
+    callable
+        A decorator. The function it wraps, called with ``name=...``, ignores the value,
+        as it always did, and emits a ``DeprecationWarning`` (the keyword goes in the
+        release after 0.1); without it, the call goes straight through.
+    """
+
+    def decorate(function):
+        @functools.wraps(function)
+        def wrapper(*args, **kwargs):
+            if name in kwargs:
+                del kwargs[name]
+                warnings.warn(f"{function.__name__}: {name} is not used ({reason}) and is deprecated; drop it "
+                              "(it will be removed in the next release)", DeprecationWarning, stacklevel=2)
+            return function(*args, **kwargs)
 
         return wrapper
 

@@ -236,15 +236,30 @@ def equilibrium_angle(sidewall):
     Parameters
     ----------
     sidewall : Sidewall
-        The sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
+        One sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
         Uses the arc length l_s [m] and the belt width b [m] (any ratio l_s / b > 0).
+        A Sidewall holds scalars, as every function of this module takes them: arrays go
+        in ``omega`` and ``theta``; for a sweep over sidewall parameters, call once per
+        sidewall (``dataclasses.replace(SIDEWALL_TABLE_1, length=...)``).
 
     Returns
     -------
     theta_0 : float
         Half-angle of the unloaded arc [rad], in (0, pi/2).
+
+    Raises
+    ------
+    ValueError
+        If ``sidewall`` is not one sidewall with a scalar, positive length and width.
     """
-    ratio = sidewall.length / sidewall.width
+    try:
+        ratio = float(sidewall.length) / float(sidewall.width)
+    except (AttributeError, TypeError, ValueError, ZeroDivisionError):
+        ratio = np.nan
+    if not (np.isfinite(ratio) and ratio > 0):
+        raise ValueError("sidewall must be one Sidewall (tyrewave.parameters.Sidewall) with a scalar length l_s > 0 "
+                         "and width b > 0 [m]; for several sidewalls call once for each; "
+                         f"got {type(sidewall).__name__} {sidewall!r:.80}")
     return brentq(lambda t: t / np.cos(t) - ratio, 1e-12, np.pi / 2 - 1e-15, xtol=1e-15, rtol=1e-15)
 
 
@@ -280,6 +295,13 @@ def angle_under_load(force, sidewall):
         If the pressure is not > 0 or ``force <= -P b``.
     """
     P, ls, b = sidewall.pressure, sidewall.length, sidewall.width
+    try:
+        force = float(force)
+    except (TypeError, ValueError):
+        raise ValueError(f"force must be one static force per length [N/m], a scalar (for several loads call once "
+                         f"for each), got {force!r}") from None
+    if not np.isfinite(force):
+        raise ValueError(f"force must be a finite static force per length [N/m], got {force!r}")
     if P <= 0:
         raise ValueError("angle_under_load needs pressure > 0 [Pa]")
     if force <= -P * b:
@@ -536,6 +558,10 @@ def _energy_mass_coefficient(t):
     return np.where(t < _SERIES_BELOW, series, closed)
 
 
+#: The forms of the sidewall's dynamic mass (:func:`dynamic_mass`) and of K_s below the ring frequency.
+_MASS_FORMS = ("energy", "equilibrium", "paper")
+
+
 def dynamic_mass(theta, sidewall, *, form="energy"):
     r"""Dynamic mass of one sidewall per unit length of belt, as the belt edge feels it [kg/m].
 
@@ -673,7 +699,7 @@ def dynamic_stiffness(omega, sidewall, *, theta=None, form="energy"):
     time convention ``exp(+i omega t)``; a loss factor enters as ``+i eta``.
     """
     w = _validate.frequency(omega)
-    t = equilibrium_angle(sidewall) if theta is None else float(_angle(theta))
+    t = _theta0(sidewall, theta)
     if form == "exact":
         warnings.warn("dynamic_stiffness(form='exact') is deprecated: it used the lumped equilibrium mass, now "
                       "form='equilibrium'; the default is the kinetic-energy mass form='energy'",
@@ -689,15 +715,20 @@ def dynamic_stiffness(omega, sidewall, *, theta=None, form="energy"):
     return K - w**2 * dynamic_mass(t, sidewall, form=form)
 
 
-def own_resonance(sidewall, *, theta=None, form="energy"):
-    r"""The sidewall's own resonance below its ring frequency [Hz]: where K_s of (27) passes through zero.
+def own_resonance(sidewall, *, theta=None, form=None, mass_form=None):
+    r"""The sidewall's own resonance below its ring frequency [Hz]: where Re K_s of (27) passes through zero.
 
-    ``(1 / 2 pi) sqrt(Re K_s(0) / m_dyn)``, the static stiffness (25) + (17) on the
-    dynamic mass in ``form`` (:func:`dynamic_mass`); the dip of P2 Figures 7 and 8.
+    K_s is linear in omega^2 (:func:`dynamic_stiffness`), so its real part passes through
+    zero at
 
     .. math::
 
-        f_s = \frac{1}{2\pi}\sqrt{\frac{\mathrm{Re}\,(K_b + K_T)}{m_{dyn}}}
+        f_s = \frac{1}{2\pi}\sqrt{\frac{\mathrm{Re}\,K_s(0)}{m_{dyn}}}
+
+    the dip of P2 Figures 7 and 8. ``form`` names K_s as :func:`dynamic_stiffness` does,
+    its static stiffness and its mass together; ``mass_form`` keeps the static stiffness
+    (25) + (17) and changes the mass alone, as :func:`tyrewave.coupled.winkler_resonance`
+    does for the belt in P2 (64).
 
     Parameters
     ----------
@@ -706,22 +737,49 @@ def own_resonance(sidewall, *, theta=None, form="energy"):
     theta : float, optional
         Half-angle of the sidewall arc [rad], in (0, pi/2]; by default the unloaded
         equilibrium angle theta_0 of P2 (12) (:func:`equilibrium_angle`).
-    form : {"energy", "equilibrium", "paper"}
-        The dynamic mass (:func:`dynamic_mass`); the stiffness is (25) + (17) in
-        every form (also for ``"paper"``, whose :func:`dynamic_stiffness` uses the
-        small-angle (26) + (18)).
+    form : {"energy", "equilibrium", "paper"}, optional
+        The K_s of :func:`dynamic_stiffness` in that form: the zero of
+        ``Re dynamic_stiffness(omega, sidewall, form=form)``. ``"energy"`` (the default)
+        and ``"equilibrium"``: (25) + (17) on the mass of :func:`dynamic_mass` in that
+        form; ``"paper"``: (27) as printed, the small-angle (26) + (18) on the printed mass.
+    mass_form : {"energy", "equilibrium", "paper"}, optional
+        Instead of ``form``: the static stiffness (25) + (17) kept, on the dynamic mass of
+        :func:`dynamic_mass` in that form (what the mass alone moves; for ``"energy"`` and
+        ``"equilibrium"`` the same as ``form``).
 
     Returns
     -------
     f : float
-        Frequency [Hz] at which ``Re K_s`` of that mass passes through zero.
+        Frequency [Hz] at which ``Re K_s`` passes through zero.
+
+    Raises
+    ------
+    ValueError
+        If both ``form`` and ``mass_form`` are given, or either is not one of the three.
+
+    Notes
+    -----
+    In tyrewave 0.1.0 ``form="paper"`` meant what ``mass_form="paper"`` means now: the exact
+    static stiffness (25) + (17) on the printed mass of (27), the zero of no K_s that
+    :func:`dynamic_stiffness` computes. The two differ only through the static stiffness,
+    the printed (26), (18) against (25), (17).
     """
     t = _theta0(sidewall, theta)
-    K0 = float(np.real(dynamic_stiffness(0.0, sidewall, theta=t)))
-    return float(np.sqrt(K0 / dynamic_mass(t, sidewall, form=form)) / (2 * np.pi))
+    if form is not None and mass_form is not None:
+        raise ValueError(f"own_resonance takes form (the K_s of dynamic_stiffness) or mass_form (the mass alone, "
+                         f"the stiffness (25) + (17) kept), not both; got form={form!r}, mass_form={mass_form!r}")
+    if mass_form is None:
+        form = "energy" if form is None else form
+        K0, mass = dynamic_stiffness(0.0, sidewall, theta=t, form=form), form
+    elif mass_form in _MASS_FORMS:
+        K0, mass = dynamic_stiffness(0.0, sidewall, theta=t), mass_form
+    else:
+        raise ValueError(f"mass_form must be one of {_MASS_FORMS}, got {mass_form!r}")
+    return float(np.sqrt(float(np.real(K0)) / dynamic_mass(t, sidewall, form=mass)) / (2 * np.pi))
 
 
-def ring_frequency(sidewall, theta=None):
+@_validate.keyword_only("theta", ("sidewall", "theta"))
+def ring_frequency(sidewall, *, theta=None):
     """Ring frequency of the sidewall arc, P2 (28) [Hz]: ``(1 / (2 pi R)) sqrt(E_s / rho_s)``.
 
     Below it the curved, inextensible membrane model of this module holds;
@@ -736,16 +794,18 @@ def ring_frequency(sidewall, theta=None):
     sidewall : Sidewall
         The sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
         Uses E_s [N/m^2] (real part: no loss factor), rho_s [kg/m^3] and l_s [m].
-    theta : float, optional
+    theta : float, optional, keyword-only
         Half-angle of the sidewall arc [rad], in (0, pi/2]; by default the unloaded
-        equilibrium angle theta_0 of P2 (12) (:func:`equilibrium_angle`).
+        equilibrium angle theta_0 of P2 (12) (:func:`equilibrium_angle`). Passed
+        positionally, ``ring_frequency(sidewall, theta)``, it still works and warns
+        (``DeprecationWarning``; the positional form goes in the next release).
 
     Returns
     -------
     f_r : float
         Ring frequency [Hz], > 0.
     """
-    t = equilibrium_angle(sidewall) if theta is None else float(_angle(theta))
+    t = _theta0(sidewall, theta)
     return np.sqrt(sidewall.modulus / sidewall.density) / (2 * np.pi * arc_radius(t, sidewall))
 
 
@@ -758,7 +818,9 @@ def _normal_wavenumber(k, kx):
     """k' = sqrt(k^2 - k_x^2), P2 (59)-(61): the wavenumber across the sidewall of an oblique wave.
 
     The outgoing root (Im k' <= 0): where k_x > k the wave is evanescent, k' = -i sqrt(k_x^2 - k^2).
+    Every function taking ``kx`` comes through here: a k_x that is not real is a ValueError naming it.
     """
+    kx = _validate.wavenumber(kx, name="kx")
     return outgoing_root(np.sqrt(np.asarray(k, dtype=complex) ** 2 - kx**2))
 
 
@@ -817,7 +879,8 @@ def longitudinal_wavenumber(omega, sidewall):
     return outgoing_root(w * np.sqrt(sidewall.density / E))
 
 
-def longitudinal_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact"):
+@_validate.dropped_keyword("theta", "the in-plane rod does not depend on the sidewall's angle")
+def longitudinal_stiffness(omega, sidewall, *, kx=0.0, form="exact"):
     r"""In-plane input and transfer stiffness K_N, K_NT of the straightened sidewall, P2 (36), (61)-(63) [N/m^2].
 
     The rod of length l_s and thickness t_s fixed at the hub; ``kx`` is the belt
@@ -842,9 +905,6 @@ def longitudinal_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact")
         Angular frequency [rad/s], > 0.
     sidewall : Sidewall
         The sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
-    theta : float, optional
-        Accepted for a signature like its siblings' and not used: the in-plane rod
-        does not depend on the angle.
     kx : array_like, optional
         Wavenumber of the belt motion along the tyre [rad/m], real, scalar or
         broadcastable with omega: 0 (default) under a pad, where the belt moves in
@@ -863,6 +923,11 @@ def longitudinal_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact")
 
     Notes
     -----
+    Unlike its siblings this takes no ``theta``: the rod's E_s, t_s, rho_s and l_s do
+    not depend on the angle (the angle enters the transfer paths of
+    :func:`straight_stiffness` as cos^2 theta_0 only). The ``theta=`` it once accepted and
+    ignored still passes, with a ``DeprecationWarning`` (removed in the next release).
+
     Errata ``P2-eq57-oblique`` (the printed edge force of the oblique waves) and
     ``P2-eq61-symbol`` ((61) prints k_t for k_L, (62) omega_2 for omega^2).
     Time convention ``exp(+i omega t)``, waves ``exp(-i k y)``
@@ -1306,7 +1371,8 @@ def straight_stiffness(omega, sidewall, *, theta=None, kx=0.0, form="exact", ben
 
 
 # ------------------------------------------------------------------ which model holds, and P2's own choice above
-def above_ring_frequency(omega, sidewall, theta=None):
+@_validate.keyword_only("theta", ("omega", "sidewall", "theta"))
+def above_ring_frequency(omega, sidewall, *, theta=None):
     """Which sidewall model holds at each frequency: the one switch between P2 section 2 and section 3.
 
     Parameters
@@ -1314,8 +1380,10 @@ def above_ring_frequency(omega, sidewall, theta=None):
     omega : array_like
         Angular frequency [rad/s], ``>= 0``.
     sidewall : Sidewall
-    theta : float, optional
-        Sidewall angle [rad]; theta_0 by default (it sets the arc radius of the ring frequency).
+        The sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
+    theta : float, optional, keyword-only
+        Sidewall angle [rad], in (0, pi/2]; theta_0 by default (it sets the arc radius of the
+        ring frequency). Passed positionally it still works and warns (``DeprecationWarning``).
 
     Returns
     -------
@@ -1327,7 +1395,7 @@ def above_ring_frequency(omega, sidewall, theta=None):
         (:func:`dynamic_stiffness`).
     """
     w = _validate.frequency(omega)
-    return w >= 2 * np.pi * ring_frequency(sidewall, theta)
+    return w >= 2 * np.pi * ring_frequency(sidewall, theta=theta)
 
 
 def tension_limit_stiffness(omega, sidewall, *, belt_wave_speed=BELT_WAVE_SPEED, theta=None):

@@ -209,7 +209,7 @@ def sidewall_stiffness_spectrum(sidewall=SIDEWALL_TABLE_1, f=None, *, load=0.0, 
     t = _sidewall.angle_under_load(load * sidewall.pressure * sidewall.width, sidewall) if sidewall.pressure > 0 \
         else _sidewall.equilibrium_angle(sidewall)
     w = 2 * np.pi * f
-    below = ~_sidewall.above_ring_frequency(w, sidewall, t)
+    below = ~_sidewall.above_ring_frequency(w, sidewall, theta=t)
     K_in, K_tr = _sidewall.tension_limit_stiffness(w, sidewall, belt_wave_speed=belt_wave_speed, theta=t)
     exact = np.abs(_sidewall.dynamic_stiffness(w, sidewall, theta=t))
     paper = np.abs(_sidewall.dynamic_stiffness(w, sidewall, theta=t, form="paper"))
