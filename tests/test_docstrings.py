@@ -11,6 +11,7 @@ parser below (which is tested on its own).
 
 import importlib
 import inspect
+import pkgutil
 import re
 
 import pytest
@@ -21,15 +22,15 @@ except ImportError:  # numpydoc is not a dependency of the package
     NumpyDocString = None
 
 #: Modules whose public functions all have numpydoc Parameters and Returns sections.
-COVERED = ["tyrewave.sidewall", "tyrewave.coupled"]
+COVERED = ["tyrewave.sidewall", "tyrewave.coupled", "tyrewave.claims"]
 
 #: Modules not yet covered (public functions with a Parameters section, as of issue 12: belt 9 of 14,
 #: crossbelt 1 of 12, conventions 3 of 4, parameters 1 of 2, measurement 1 of 9, derivations 17 of 20,
-#: audit 1 of 16, report 0 of 4, claims 0 of 4, figures 0 of 40, widgets 0 of 10).
+#: audit 1 of 16, report 0 of 4, figures 0 of 40, widgets 0 of 10; a subpackage's modules are checked each).
 NOT_YET_COVERED = [
     "tyrewave.belt", "tyrewave.crossbelt", "tyrewave.conventions", "tyrewave.parameters",
     "tyrewave.measurement", "tyrewave.derivations", "tyrewave.audit", "tyrewave.report",
-    "tyrewave.claims", "tyrewave.figures", "tyrewave.widgets",
+    "tyrewave.figures", "tyrewave.widgets",
 ]
 
 
@@ -70,11 +71,19 @@ def documented(doc):
     return names, has_returns
 
 
-def problems(module_name):
-    """What each public function of the module lacks: a summary line, parameters, a Returns section."""
+def modules(module_name):
+    """The module, or a subpackage and every module in it (``tyrewave.claims`` and its chapters)."""
     module = importlib.import_module(module_name)
+    inside = [info.name for info in pkgutil.iter_modules(getattr(module, "__path__", []), module_name + ".")]
+    return [module] + [importlib.import_module(name) for name in inside]
+
+
+def problems(module_name):
+    """What each public function of the module (of each module of a subpackage) lacks: a summary line,
+    parameters, a Returns section."""
+    functions = {f"{m.__name__}.{name}": f for m in modules(module_name) for name, f in public_functions(m).items()}
     out = []
-    for name, f in sorted(public_functions(module).items()):
+    for name, f in sorted(functions.items()):
         doc = f.__doc__ or ""
         if not inspect.cleandoc(doc).strip():
             out.append(f"{name}: no docstring")
@@ -102,7 +111,14 @@ def test_modules_not_yet_covered(module_name):
 def test_the_lists_are_disjoint_and_the_covered_modules_have_functions():
     assert not set(COVERED) & set(NOT_YET_COVERED)
     for name in COVERED:
-        assert public_functions(importlib.import_module(name)), name
+        assert any(public_functions(m) for m in modules(name)), name
+
+
+def test_a_subpackage_is_checked_module_by_module():
+    names = [m.__name__ for m in modules("tyrewave.claims")]
+    assert "tyrewave.claims._ledger" in names and "tyrewave.claims.dispersion" in names
+    assert "tyrewave.claims._ledger.ledger" in {f"tyrewave.claims._ledger.{n}" for n in
+                                                public_functions(importlib.import_module("tyrewave.claims._ledger"))}
 
 
 _SAMPLE = '''Summary line [-].

@@ -68,7 +68,7 @@ def main(argv=None):
             for v in verdicts:
                 c = v.claim
                 mark = "agrees   " if v.agrees else "DISAGREES"
-                print(f"{mark} {c.id:34s} paper {_claims._fmt(c.paper_value):>12s} "
+                print(f"{mark} {c.id:34s} paper {_claims.format_value(c.paper_value):>12s} "
                       f"model {v.model_value:10.4g} {c.unit:5s} {v.deviation}")
             n = sum(v.agrees for v in verdicts)
             print(f"{n} of {len(verdicts)} claims agree")
