@@ -26,6 +26,11 @@ def _centre(f_lo, f_hi):
     return float(np.sqrt(f_lo * f_hi))
 
 
+def _phase_speed(f, belt=TABLE_1, root=0):
+    """Phase speed omega / Re k [m/s] of a root (0: root 1, 1: root 2) of the belt at f [Hz] (P1 section 2.3)."""
+    return float(_belt.phase_speed(_hz(f), belt)[root])
+
+
 def _crossover(name, belt=TABLE_1):
     """One of the belt's wavenumber crossovers [Hz], "tension-bending" or "bending-shear" (P1 sections 2-3)."""
     return float(_belt.crossover_frequencies(belt)[name])

@@ -9,7 +9,7 @@ from .. import crossbelt as _crossbelt
 from ..analysis import travelling
 from ..parameters import BAR, BELT_MODULUS_X, RUBBER_DENSITY, TABLE_1, belt_tension_from_pressure
 from ._ledger import ABOUT, ARITHMETIC, SPECTRUM, Kind, claim, explanation, fact, model_value
-from ._shared import SPEED_OF_SOUND_AIR, _asymptote_crossing, _centre, _crossover, _hz
+from ._shared import SPEED_OF_SOUND_AIR, _asymptote_crossing, _centre, _crossover, _hz, _phase_speed
 
 _UNTENSIONED = replace(TABLE_1, tension=0.0)
 
@@ -107,7 +107,7 @@ def tension_dominates_200():
     how="omega / Re k1 at {f:.0f Hz}, Table 1 with losses",
 )
 def phase_speed_tension(f=_centre(10, 200)):
-    return float(_belt.phase_speed(_hz(f), TABLE_1)[0])
+    return _phase_speed(f)
 
 
 @claim(
@@ -117,7 +117,7 @@ def phase_speed_tension(f=_centre(10, 200)):
     how="omega / Re k1 at {f:.0f Hz}",
 )
 def phase_speed_bending(f=_centre(200, 4000)):
-    return float(_belt.phase_speed(_hz(f), TABLE_1)[0])
+    return _phase_speed(f)
 
 
 @claim(
@@ -145,7 +145,7 @@ def shear_above_4000():
     cause="physics",
 )
 def phase_speed_shear(f=_centre(4000, SPECTRUM[1])):
-    return float(_belt.phase_speed(_hz(f), TABLE_1)[0])
+    return _phase_speed(f)
 
 
 @claim(
@@ -157,7 +157,7 @@ def phase_speed_shear(f=_centre(4000, SPECTRUM[1])):
     cause="physics",
 )
 def phase_speed_rotational(f=_centre(4000, SPECTRUM[1])):
-    return float(_belt.phase_speed(_hz(f), TABLE_1)[1])
+    return _phase_speed(f, root=1)
 
 
 @claim(
@@ -167,7 +167,7 @@ def phase_speed_rotational(f=_centre(4000, SPECTRUM[1])):
     how="omega / Re k1 at {f:.0f Hz}, tension = 0",
 )
 def untensioned_slower(f=_centre(SPECTRUM[0], 200)):
-    return float(_belt.phase_speed(_hz(f), _UNTENSIONED)[0])
+    return _phase_speed(f, _UNTENSIONED)
 
 
 @claim(
@@ -279,7 +279,7 @@ fact(_root1_limit, name="c_limit")
 
 @fact
 def _c4k_short():
-    return 1 - float(_belt.phase_speed(_hz(4000.0), TABLE_1)[0]) / _root1_limit()
+    return 1 - _phase_speed(4000.0) / _root1_limit()
 
 
 @fact

@@ -8,7 +8,7 @@ from .. import belt as _belt
 from .. import measurement as _measurement
 from ..parameters import P1_TEST_TYRE, TABLE_1
 from ._ledger import ABOUT, NO_RESONANCE, Kind, claim, fact
-from ._shared import _centre, _hz
+from ._shared import _centre, _hz, _phase_speed
 
 
 def _virtual(method, band):
@@ -26,11 +26,6 @@ def _root1_ratio(f, belt):
     """Group over phase speed of root 1 at f [-]."""
     w = _hz(f)
     return float(_belt.group_speed(w, belt)[0] / _belt.phase_speed(w, belt)[0])
-
-
-def _phase_speed(f, belt=P1_TEST_TYRE):
-    """Phase speed omega / Re k_1 of root 1 at f [Hz] [m/s]."""
-    return float(_belt.phase_speed(_hz(f), belt)[0])
 
 
 @claim(
@@ -64,7 +59,7 @@ def radial_group(band=(400.0, 700.0)):
          "{cp_530_inflated:.0f} m/s there.",
 )
 def radial_phase(f=_centre(400, 700)):
-    return _phase_speed(f)
+    return _phase_speed(f, P1_TEST_TYRE)
 
 
 @claim(
@@ -87,7 +82,7 @@ def longitudinal_group(band=(300.0, 500.0)):
          "{cp_387_inflated:.0f} m/s.",
 )
 def longitudinal_phase(f=_centre(300, 500)):
-    return _phase_speed(f)
+    return _phase_speed(f, P1_TEST_TYRE)
 
 
 @claim(
@@ -111,7 +106,7 @@ def longitudinal_rotational(band=(500.0, 3000.0)):
     how="model phase speed of root 1 at {f:.0f Hz}",
 )
 def speeds_70(f=_centre(100, 500)):
-    return _phase_speed(f)
+    return _phase_speed(f, P1_TEST_TYRE)
 
 
 @claim(
@@ -121,7 +116,7 @@ def speeds_70(f=_centre(100, 500)):
     how="model phase speed of root 1 at {f:.0f kHz}",
 )
 def speeds_140(f=2000.0):
-    return _phase_speed(f)
+    return _phase_speed(f, P1_TEST_TYRE)
 
 
 @claim(
@@ -177,11 +172,16 @@ def _cp_387_inflated():
     return _phase_speed(longitudinal_phase.inputs["f"], TABLE_1)
 
 
+def _test_group_speeds():
+    """Group speeds [m/s] of root 1 of the test tyre over 500 Hz - 2 kHz."""
+    return _belt.group_speed(_hz(np.geomspace(500.0, 2000.0, 50)), P1_TEST_TYRE)[:, 0]
+
+
 @fact
 def _cg_test_min():
-    return float(np.min(_belt.group_speed(_hz(np.geomspace(500.0, 2000.0, 50)), P1_TEST_TYRE)[:, 0]))
+    return float(np.min(_test_group_speeds()))
 
 
 @fact
 def _cg_test_max():
-    return float(np.max(_belt.group_speed(_hz(np.geomspace(500.0, 2000.0, 50)), P1_TEST_TYRE)[:, 0]))
+    return float(np.max(_test_group_speeds()))

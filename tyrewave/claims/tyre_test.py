@@ -202,7 +202,7 @@ def cut_on_0bar_measured(pressure=0.0):
     "P2-5-cut-on-3bar-measured", "P2 section 5.2, Figure 22",
     "... and 120 Hz for the 3 bar tyre (measured).",
     120.0, "Hz", Kind.ABOUT, ABOUT,
-    how="first lossless m = 0 cut-on, 3 bar",
+    how="first lossless m = 0 cut-on, {pressure:.0f bar}",
     note="The measured 120 Hz lies below P2's own theory as well (150 Hz, P2-5-cut-on-3bar-theory); with P1 Table "
          "1's B_s the model gives {f3bar_table:.0f} Hz [[stiff-sidewall]].",
     cause="open",
@@ -215,7 +215,7 @@ def cut_on_3bar_measured(pressure=3 * BAR):
     "P2-5-cut-on-0bar-theory", "P2 section 5.2, Figure 23",
     "Transmission only begins above the belt sidewall resonance, at 60 Hz for 0 bar (theory).",
     60.0, "Hz", Kind.ABOUT, ABOUT,
-    how="first lossless m = 0 cut-on, 0 bar",
+    how="first lossless m = 0 cut-on, {pressure:.0f bar}",
     note="P2 calls its own 0 bar value 'rather low because a pinned-pinned sidewall value was assumed'; the "
          "preset's thinner plate on the same pinned arc (25) gives less still [[zero-bar]].",
     cause="open",
@@ -228,7 +228,7 @@ def cut_on_0bar_theory(pressure=0.0):
     "P2-5-cut-on-3bar-theory", "P2 section 5.2, Figure 23",
     "... and at 150 Hz for 3 bar (theory).",
     150.0, "Hz", Kind.ABOUT, ABOUT,
-    how="first lossless m = 0 cut-on, 3 bar",
+    how="first lossless m = 0 cut-on, {pressure:.0f bar}",
     note="From 2 to 3 bar the model's cut-on rises by {cut_on_rise_2_3:.0%}, close to the sqrt(3/2) of a "
          "stiffness proportional to the pressure; it stays above P2's theory because its sidewall is stiffer "
          "[[stiff-sidewall]].",
