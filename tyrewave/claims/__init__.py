@@ -18,8 +18,8 @@ from ._ledger import (ABOUT, ARITHMETIC, CAUSE_KINDS, EQUAL_PARTS, EXPLANATIONS,
 from ._shared import SPEED_OF_SOUND_AIR
 
 # The chapter modules, in the book's order (_toc.yml): importing them registers their claims in that order.
-from . import regimes, dispersion, mobility, crossbelt, measurement  # noqa: E402, I001
-from . import sidewall_static, sidewall_dynamic, coupled, tyre_test  # noqa: E402
+from . import regimes, dispersion, mobility, crossbelt, measurement
+from . import sidewall_static, sidewall_dynamic, coupled, tyre_test
 
 #: The chapter modules, in the book's order.
 CHAPTER_MODULES = (regimes, dispersion, mobility, crossbelt, measurement, sidewall_static, sidewall_dynamic, coupled,
