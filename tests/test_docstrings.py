@@ -1,10 +1,9 @@
 """Numpydoc docstrings (issue 12): every public function has a Parameters section naming every
 parameter of its signature, and a Returns section.
 
-The modules in ``COVERED`` are held to it. Those in ``NOT_YET_COVERED`` are not yet: their check
-is an expected failure, strict, so that when a module comes to pass it fails here and asks to be
-moved to ``COVERED``. A module without public functions (``NO_PUBLIC_FUNCTIONS``) is checked to have
-none. A new module goes into one of the three lists.
+Every module of the package is in ``COVERED`` and held to it (a subpackage with each of its
+modules), or in ``NO_PUBLIC_FUNCTIONS`` and checked to have none; a new module goes into one of the
+two lists, and a test fails until it does.
 
 The docstrings are parsed with numpydoc's parser when numpydoc is installed, else with the small
 parser below (which is tested on its own).
@@ -27,11 +26,8 @@ COVERED = [
     "tyrewave.sidewall", "tyrewave.coupled", "tyrewave.belt", "tyrewave.crossbelt", "tyrewave.foundation",
     "tyrewave.conventions", "tyrewave.parameters", "tyrewave.measurement", "tyrewave.derivations",
     "tyrewave.audit", "tyrewave.report", "tyrewave.analysis", "tyrewave._validate", "tyrewave.figures",
-    "tyrewave.widgets",
+    "tyrewave.widgets", "tyrewave.claims", "tyrewave.__main__",
 ]
-
-#: Modules not yet covered (public functions with a Parameters section, as of issue 12: claims 0 of 4).
-NOT_YET_COVERED = ["tyrewave.claims"]
 
 #: Modules with no public function (data and classes only): when one gains a function, it moves to COVERED.
 NO_PUBLIC_FUNCTIONS = ["tyrewave.errata"]
@@ -108,17 +104,19 @@ def test_every_public_function_documents_its_parameters_and_returns(module_name)
     assert problems(module_name) == []
 
 
-@pytest.mark.parametrize("module_name", NOT_YET_COVERED)
-@pytest.mark.xfail(strict=True, reason="not yet covered; when it passes, move the module to COVERED")
-def test_modules_not_yet_covered(module_name):
-    assert problems(module_name) == []
-
-
 def test_the_lists_are_disjoint_and_the_covered_modules_have_functions():
-    assert not set(COVERED) & set(NOT_YET_COVERED)
-    assert not (set(COVERED) | set(NOT_YET_COVERED)) & set(NO_PUBLIC_FUNCTIONS)
+    assert not set(COVERED) & set(NO_PUBLIC_FUNCTIONS)
     for name in COVERED:
         assert any(public_functions(m) for m in modules_of(name)), name
+
+
+def test_every_module_of_the_package_is_in_a_list():
+    """A new module is documented from the start: it goes into COVERED (or NO_PUBLIC_FUNCTIONS)."""
+    import tyrewave
+
+    top = [f"tyrewave.{info.name}" for info in pkgutil.iter_modules(tyrewave.__path__)]
+    listed = set(COVERED) | set(NO_PUBLIC_FUNCTIONS)
+    assert set(top) - listed == set()
 
 
 def test_a_package_is_checked_with_its_modules():

@@ -120,7 +120,8 @@ def test_the_cycle_finder_finds_a_cycle():
 
 
 def test_the_module_finder_resolves_subpackages():
-    assert {"belt", "figures", "figures.render", "figures.dispersion"} <= set(MODULES)
+    assert {"belt", "figures", "figures.render", "figures.dispersion", "claims", "claims._ledger",
+            "claims.tyre_test"} <= set(MODULES)
     inside, outside = _imports("figures.dispersion")
     assert {"belt", "figures._spec", "parameters"} <= inside and "numpy" in outside
     assert {"figures.render", "figures.coupled"} <= _imports("figures")[0]
@@ -186,7 +187,7 @@ def test_every_zip_in_the_package_is_strict():
 
 #: Imports of a sibling inside a function that are deliberate: derivations loads sympy, which the
 #: physics modules must not load at import (test_physics_modules_do_not_import_plotting_or_widgets).
-LAZY_SIBLINGS = {"claims": {"derivations"}}
+LAZY_SIBLINGS = {"claims.sidewall_static": {"derivations"}}
 
 
 def _late_imports(source):

@@ -27,6 +27,18 @@ def _write(fig_id, png=None, csv=None, dpi=100):
 
 
 def main(argv=None):
+    """The command line: ``figure``, ``figures``, ``claims`` and ``explore`` (``--help`` lists the options).
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments after the program name; ``sys.argv[1:]`` by default.
+
+    Returns
+    -------
+    int
+        The exit status: 0 on success (argparse exits with 2 on a bad command line).
+    """
     parser = argparse.ArgumentParser(prog="python -m tyrewave", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     one = sub.add_parser("figure", help="write one reproduced figure")
@@ -78,7 +90,7 @@ def main(argv=None):
             for v in verdicts:
                 c = v.claim
                 mark = "agrees   " if v.agrees else "DISAGREES"
-                print(f"{mark} {c.id:34s} paper {_claims._fmt(c.paper_value):>12s} "
+                print(f"{mark} {c.id:34s} paper {_claims.format_value(c.paper_value):>12s} "
                       f"model {v.model_value:10.4g} {c.unit:5s} {v.deviation}")
             n = sum(v.agrees for v in verdicts)
             print(f"{n} of {len(verdicts)} claims agree")
@@ -86,7 +98,18 @@ def main(argv=None):
 
 
 def is_loopback(host):
-    """True for 'localhost' and for addresses in 127.0.0.0/8 or ::1."""
+    """Whether a host name or address is this machine only.
+
+    Parameters
+    ----------
+    host : str
+        A host name or an IPv4 or IPv6 address.
+
+    Returns
+    -------
+    bool
+        True for 'localhost' and for addresses in 127.0.0.0/8 or ::1.
+    """
     if host == "localhost":
         return True
     try:
@@ -148,6 +171,20 @@ def explore(host="127.0.0.1", port=8866, *, open_browser=True):
     """Serve the explorers of ``app/`` with Voila on a loopback address.
 
     Ctrl-C, SIGTERM and SIGHUP stop Voila and its kernels, then the command exits.
+
+    Parameters
+    ----------
+    host : str, optional
+        A loopback address (127.0.0.1, ::1 or localhost); any other is refused.
+    port : int, optional
+        The TCP port, in 1..65535.
+    open_browser : bool, optional
+        Open the app in the default browser.
+
+    Returns
+    -------
+    int
+        The exit status: Voila's, 0 after a stop signal, 2 for a refused host or port.
     """
     if not is_loopback(host):
         print(f"tyrewave explore: refusing to serve on {host!r}: only a loopback address "
