@@ -489,3 +489,20 @@ def test_own_resonance_forms_differ_for_the_printed_27_only_through_its_static_s
         sw.own_resonance(S, mass_form="printed")
     with pytest.raises(ValueError, match="form must be"):
         sw.own_resonance(S, form="printed")
+
+
+def test_paper_spectrum_is_the_curved_sidewall_below_and_the_tension_limit_above():
+    """P2's Figures 7, 8, 14, 15: (27) below the ring frequency (28), (57)-(62) from it, one switch."""
+    s = SIDEWALL_TABLE_1
+    f_r = float(sw.ring_frequency(s))
+    w = 2 * np.pi * np.array([0.5 * f_r, 0.99 * f_r, f_r, 2.0 * f_r])
+    K_in, K_tr = sw.paper_spectrum(w, s)
+    assert_allclose(K_in[:2], sw.dynamic_stiffness(w[:2], s))
+    assert np.all(np.isnan(K_tr[:2]))
+    K_in_above, K_tr_above = sw.tension_limit_stiffness(w[2:], s)
+    assert_allclose(K_in[2:], K_in_above)
+    assert_allclose(K_tr[2:], K_tr_above)
+    assert_allclose(sw.paper_spectrum(w, s, belt_wave_speed=50.0)[0][2:],
+                    sw.tension_limit_stiffness(w[2:], s, belt_wave_speed=50.0)[0])
+    with pytest.raises(ValueError, match="belt_wave_speed"):
+        sw.paper_spectrum(w, s, belt_wave_speed=0.0)

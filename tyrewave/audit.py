@@ -41,7 +41,7 @@ from . import derivations as _derivations
 from . import sidewall as _sidewall
 from .belt import rotational_cut_on
 from .crossbelt import rotational_cut_on_frequency
-from .parameters import SIDEWALL_TABLE_1, TABLE_1, TABLE_1_ROWS
+from .parameters import SIDEWALL_MODULUS_SECTION_3, SIDEWALL_TABLE_1, TABLE_1, TABLE_1_ROWS
 
 __all__ = ["SEVERITIES", "UNITS", "Equation", "Finding", "DimensionError", "DimensionCheck", "dimension",
            "dimension_check", "format_dimension", "parse_unit", "harmonic", "symbol", "EQUATIONS", "FINDINGS",
@@ -1564,7 +1564,7 @@ _FINDINGS_P1 = (
 _SW = SIDEWALL_TABLE_1
 _THETA0_TABLE = float(np.degrees(_sidewall.equilibrium_angle(_SW)))
 _RING_FIG12 = float(_sidewall.ring_frequency(_SW))  # E_s = 6.7e7 N/m^2 of P2 Figure 12, rho_s of P1 Table 1
-_RING_3E7 = float(_sidewall.ring_frequency(replace(_SW, modulus=3.0e7)))  # the E_s of P2 section 3.2
+_RING_3E7 = float(_sidewall.ring_frequency(replace(_SW, modulus=SIDEWALL_MODULUS_SECTION_3)))  # P2 section 3.2
 _RESONANCE = float(_coupled.belt_sidewall_resonance(TABLE_1, _SW))
 _COS2_TABLE = float(np.cos(_sidewall.equilibrium_angle(_SW)) ** 2)
 

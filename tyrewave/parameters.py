@@ -12,7 +12,7 @@ import numpy as np
 __all__ = ["Belt", "Sidewall", "plate_bending_stiffness", "TABLE_1", "P1_TEST_TYRE", "SIDEWALL_TABLE_1",
            "SIDEWALL_FIG7", "belt_tension_from_pressure", "BAR", "TABLE_1_ROWS", "B_S_TABLE_1", "BELT_MODULUS_X",
            "RUBBER_DENSITY", "SECOND_MOMENT_PER_WIDTH", "BELT_WAVE_SPEED", "HUB_MASS", "PAD_DIAMETER", "PAD_MASS",
-           "MEASURED_PAD_STIFFNESS"]
+           "MEASURED_PAD_STIFFNESS", "SPEED_OF_SOUND_AIR", "SIDEWALL_MODULUS_SECTION_3"]
 
 #: One bar [Pa].
 BAR = 1.0e5
@@ -160,6 +160,12 @@ PAD_DIAMETER = 0.15
 PAD_MASS = 0.66
 #: The stiffness under the pad that P2 measured on the rig (P2 section 5.1) [N/m].
 MEASURED_PAD_STIFFNESS = 3.16e5
+#: Speed of sound in air at 20 degC [m/s]: P1 sections 1 and 2.3 (the horn, subsonic waves) and P2's
+#: cavity resonance (section 5.2).
+SPEED_OF_SOUND_AIR = 343.0
+#: The sidewall modulus E_s [N/m^2] that P2 section 3 uses for its longitudinal wave speed and its
+#: estimate of the regime change (56); P2 Figure 12's caption gives 6.7e7 (the presets' E_s).
+SIDEWALL_MODULUS_SECTION_3 = 3.0e7
 
 
 #: P1 Table 1 in SI units, with the choices the table leaves open:

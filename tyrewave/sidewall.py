@@ -31,7 +31,7 @@ __all__ = [
     "longitudinal_wavenumber",
     "longitudinal_stiffness", "out_of_plane_wavenumbers", "out_of_plane_wavenumbers_approx", "out_of_plane_stiffness",
     "out_of_plane_stiffness_matrix", "out_of_plane_limits", "regime_frequency", "straight_stiffness",
-    "transfer_contributions", "above_ring_frequency", "tension_limit_stiffness",
+    "transfer_contributions", "above_ring_frequency", "tension_limit_stiffness", "paper_spectrum",
 ]
 
 
@@ -1422,3 +1422,43 @@ def tension_limit_stiffness(omega, sidewall, *, belt_wave_speed=BELT_WAVE_SPEED,
     """
     w = _validate.frequency(omega, allow_zero=False)
     return straight_stiffness(w, sidewall, theta=theta, kx=w / belt_wave_speed, bending=False)
+
+
+def paper_spectrum(omega, sidewall, *, belt_wave_speed=BELT_WAVE_SPEED, theta=None):
+    """The sidewall's stiffness across its ring frequency as P2 plots it in Figures 7, 8, 14 and 15 [N/m^2].
+
+    Below the ring frequency (28) the curved sidewall (27) with the exact geometry and one
+    sidewall's kinetic-energy mass (:func:`dynamic_stiffness`); at and above it P2's
+    straightened sidewall (34)-(35), (57)-(58) with its out-of-plane part in the tension limit
+    (54) under a belt wave of speed c_x, k_x = omega / c_x, P2 (59)-(62)
+    (:func:`tension_limit_stiffness`). The switch is :func:`above_ring_frequency`.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], > 0.
+    sidewall : Sidewall
+        The sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
+    belt_wave_speed : float, optional
+        c_x [m/s], > 0; P2's 100 m/s (:data:`tyrewave.parameters.BELT_WAVE_SPEED`) by default.
+    theta : float, optional
+        Half-angle of the sidewall arc [rad], in (0, pi/2]; by default the unloaded
+        equilibrium angle theta_0 of P2 (12) (:func:`equilibrium_angle`).
+
+    Returns
+    -------
+    K_input, K_transfer : ndarray of complex, shape of omega
+        The input stiffness per unit length of belt, and the transfer stiffness, which the
+        curved model does not define: NaN below the ring frequency. Under ``exp(+i omega t)``.
+    """
+    w = _validate.frequency(omega, allow_zero=False)
+    if not belt_wave_speed > 0:
+        raise ValueError(f"belt_wave_speed must be > 0 [m/s], got {belt_wave_speed!r}")
+    above = above_ring_frequency(w, sidewall, theta=theta)
+    K_in = np.full(w.shape, np.nan, dtype=complex)
+    K_tr = np.full(w.shape, np.nan, dtype=complex)
+    K_in[~above] = dynamic_stiffness(w[~above], sidewall, theta=theta)
+    if np.any(above):
+        K_in[above], K_tr[above] = tension_limit_stiffness(w[above], sidewall, belt_wave_speed=belt_wave_speed,
+                                                           theta=theta)
+    return K_in, K_tr

@@ -8,12 +8,10 @@ from scipy.optimize import brentq
 from .. import belt as _belt
 from .. import sidewall as _sidewall
 from ..parameters import B_S_TABLE_1, SIDEWALL_TABLE_1, TABLE_1
+from ..parameters import SIDEWALL_MODULUS_SECTION_3 as E_S_SECTION_3
+from ..parameters import SPEED_OF_SOUND_AIR
 
-#: Speed of sound in air at 20 degC [m/s], for P1 section 1 and 2.3 and P2's cavity resonance.
-SPEED_OF_SOUND_AIR = 343.0
-
-#: The sidewall modulus E_s [N/m^2] P2 section 3 uses for its estimate of the regime change (56).
-E_S_SECTION_3 = 3.0e7
+__all__ = ["E_S_SECTION_3", "SPEED_OF_SOUND_AIR"]
 
 
 def _hz(f):

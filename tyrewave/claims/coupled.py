@@ -118,8 +118,7 @@ def rotational_3_5k():
 )
 def belt_wave_transfer(band=(600.0, 2000.0)):
     w = _hz(np.geomspace(*band, 60))
-    Ks = _coupled.sidewall_stiffness(w, TABLE_1, SIDEWALL_TABLE_1, model="above")
-    kx = _belt.wavenumbers(w, TABLE_1, sidewall_stiffness=Ks)[:, 0].real
+    kx = _coupled.wavenumbers(w, TABLE_1, SIDEWALL_TABLE_1, model="above")[:, 0].real
     travelling = _sidewall.straight_stiffness(w, SIDEWALL_TABLE_1, kx=kx)[1]
     in_phase = _sidewall.straight_stiffness(w, SIDEWALL_TABLE_1, kx=0.0)[1]
     return geometric_mean(travelling / in_phase)

@@ -34,10 +34,10 @@ from .tyre_test import (p2_attenuation, p2_fig20, p2_fig21, p2_fig22, p2_fig23, 
                         tyre_transmission)
 
 #: The chapter modules in the book's order (book/_toc.yml): the registry is kept in this order.
-CHAPTERS = (regimes, equations_of_motion, dispersion, mobility, crossbelt, measurement, sidewall_static,
+CHAPTER_MODULES = (regimes, equations_of_motion, dispersion, mobility, crossbelt, measurement, sidewall_static,
             sidewall_dynamic, coupled, tyre_test)
 
-_order = {m.__name__.rsplit(".", 1)[-1]: i for i, m in enumerate(CHAPTERS)}
+_order = {m.__name__.rsplit(".", 1)[-1]: i for i, m in enumerate(CHAPTER_MODULES)}
 _entries = sorted(REGISTRY.values(), key=lambda e: _order[e.chapter])  # stable: a chapter's own order kept
 REGISTRY.clear()
 REGISTRY.update((e.id, e) for e in _entries)
@@ -48,7 +48,7 @@ FIGURES = {i: e.function for i, e in REGISTRY.items() if e.exportable}
 DRAWINGS = {i: e.function for i, e in REGISTRY.items() if not e.exportable}
 
 __all__ = [
-    "REGISTRY", "FIGURES", "DRAWINGS", "CHAPTERS", "Entry", "register", "figure", "render", "save", "show",
+    "REGISTRY", "FIGURES", "DRAWINGS", "CHAPTER_MODULES", "Entry", "register", "figure", "render", "save", "show",
     "write_csv", "Curve", "FigureSpec", "Drawing", "Panel", "Line", "Shape", "Arrow", "ArcLine", "Label",
     "frequency_axis", "spectrum_axis", "paper_stiffness", "BELT_WAVE_SPEED", "MEASURED_PAD_STIFFNESS",
     "SOLID", "DASHED", "SHORT_DASH", "DASH_DOT", "DOTTED", "MODE_STYLES", "MODE_GREYS", "PRESSURE_STYLES", "FIG3_WAVES",

@@ -13,13 +13,7 @@ __all__ = ["paper_stiffness", "p2_fig11", "p2_fig12", "p2_fig14", "p2_fig15", "s
 
 
 def paper_stiffness(f, sidewall, *, belt_wave_speed=BELT_WAVE_SPEED, transfer=False):
-    """|K_s| as P2's Figures 7, 8, 14 and 15 plot it: (27) below the ring frequency (28), P2 (57) above.
-
-    Below the ring frequency, the curved sidewall (27) (:func:`tyrewave.sidewall.dynamic_stiffness`);
-    from it, the straightened sidewall (34)-(35), (57)-(58) with its out-of-plane part in the
-    tension limit (54) under a belt wave of speed ``belt_wave_speed`` (k_x = omega / c_x,
-    P2 (59)-(62)): :func:`tyrewave.sidewall.tension_limit_stiffness`, the paper's choice. The
-    switch is :func:`tyrewave.sidewall.above_ring_frequency`.
+    """|K_s| as P2's Figures 7, 8, 14 and 15 plot it: :func:`tyrewave.sidewall.paper_spectrum` at f [Hz].
 
     Parameters
     ----------
@@ -38,15 +32,8 @@ def paper_stiffness(f, sidewall, *, belt_wave_speed=BELT_WAVE_SPEED, transfer=Fa
     ndarray of float, shape of f
         |K| per unit length of belt [N/m^2].
     """
-    w = 2 * np.pi * f
-    above = _sidewall.above_ring_frequency(w, sidewall)
-    out = np.full(f.shape, np.nan)
-    if not transfer:
-        out[~above] = np.abs(_sidewall.dynamic_stiffness(w[~above], sidewall))
-    if np.any(above):
-        K_in, K_tr = _sidewall.tension_limit_stiffness(w[above], sidewall, belt_wave_speed=belt_wave_speed)
-        out[above] = np.abs(K_tr if transfer else K_in)
-    return out
+    K_in, K_tr = _sidewall.paper_spectrum(2 * np.pi * f, sidewall, belt_wave_speed=belt_wave_speed)
+    return np.abs(K_tr if transfer else K_in)
 
 
 @register("P2-11")
@@ -210,13 +197,11 @@ def sidewall_stiffness_spectrum(sidewall=SIDEWALL_TABLE_1, f=None, *, load=0.0, 
         else _sidewall.equilibrium_angle(sidewall)
     w = 2 * np.pi * f
     below = ~_sidewall.above_ring_frequency(w, sidewall, theta=t)
-    K_in, K_tr = _sidewall.tension_limit_stiffness(w, sidewall, belt_wave_speed=belt_wave_speed, theta=t)
-    exact = np.abs(_sidewall.dynamic_stiffness(w, sidewall, theta=t))
+    K_in, K_tr = _sidewall.paper_spectrum(w, sidewall, belt_wave_speed=belt_wave_speed, theta=t)
     paper = np.abs(_sidewall.dynamic_stiffness(w, sidewall, theta=t, form="paper"))
     curves = (
-        Curve("input |K_s|", "N/m^2", np.where(below, exact, np.abs(K_in)), style(SOLID)),
-        Curve("transfer |K_T| (above the ring frequency)", "N/m^2", np.where(below, np.nan, np.abs(K_tr)),
-              style(DOTTED, "0.4")),
+        Curve("input |K_s|", "N/m^2", np.abs(K_in), style(SOLID)),
+        Curve("transfer |K_T| (above the ring frequency)", "N/m^2", np.abs(K_tr), style(DOTTED, "0.4")),
         Curve("input, P2 (27) as printed (below)", "N/m^2", np.where(below, paper, np.nan), style(DASHED)),
     )
     return FigureSpec("sidewall-K", "Input and transfer dynamic stiffness of one sidewall", "frequency_Hz", f,
