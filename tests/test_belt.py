@@ -340,3 +340,15 @@ def test_invalid_mode_order(m):
 def test_invalid_position():
     with pytest.raises(ValueError, match="x must be"):
         belt.transfer_mobility(100.0, TABLE_1, np.nan)
+
+
+def test_the_rotational_wave_of_a_symmetric_homogeneous_section_travels_at_the_rod_speed():
+    """P1 (15): for B = E I and rho I of one homogeneous section, sqrt(B / rho I) = sqrt(E / rho)."""
+    E, rho, second_moment = 3.2e8, 1.6e3, 1.0e-6
+    b = replace(TABLE_1, bending_stiffness=E * second_moment, rotary_inertia=rho * second_moment)
+    assert belt.longitudinal_wave_speed(E, rho) == pytest.approx(np.sqrt(b.bending_stiffness / b.rotary_inertia))
+    assert belt.longitudinal_wave_speed() == pytest.approx(np.sqrt(3.2e8 / 1.6e3))  # P1 Table 1's E_x and rho
+    with pytest.raises(ValueError, match="modulus"):
+        belt.longitudinal_wave_speed(-1.0, rho)
+    with pytest.raises(ValueError, match="density"):
+        belt.longitudinal_wave_speed(E, 0.0)

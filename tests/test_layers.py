@@ -9,8 +9,16 @@ import pytest
 
 import tyrewave
 
-PHYSICS = ["conventions", "parameters", "foundation", "analysis", "belt", "crossbelt", "measurement", "sidewall",
-           "coupled", "claims", "errata"]
+#: The layers of the README's architecture section, bottom up; a subpackage's modules are in its layer.
+LAYERS = {
+    1: {"conventions", "_validate", "parameters", "analysis"},
+    2: {"foundation", "belt", "crossbelt", "sidewall", "coupled", "measurement"},
+    3: {"derivations", "errata", "audit", "claims"},
+    4: {"figures", "widgets", "report", "__main__"},
+}
+
+#: The modules that must load without plotting, widgets or sympy: layers 1 and 2, and the ledger and errata.
+PHYSICS = sorted(LAYERS[1] | LAYERS[2] | {"claims", "errata"})
 
 #: The only modules that may import plotting or display: the renderer, the widgets and the command line.
 PRESENTATION = {"figures.render", "widgets", "__main__"}
@@ -117,6 +125,29 @@ def test_the_package_import_graph_has_no_cycle():
 def test_the_cycle_finder_finds_a_cycle():
     assert _cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
     assert _cycle({"a": {"b"}, "b": set()}) is None
+
+
+def _layer(module):
+    top = module.split(".")[0]
+    (layer,) = [n for n, names in LAYERS.items() if top in names]
+    return layer
+
+
+def test_every_module_has_a_layer_and_nothing_imports_upward():
+    """The architecture of the README: a module imports only from its own layer or those below."""
+    upward = [(m, i) for m in MODULES for i in _imports(m)[0] if _layer(i) > _layer(m)]
+    assert upward == []
+
+
+def test_the_package_root_imports_no_upper_layer():
+    """``import tyrewave.belt`` loads the physics, not the ledger, the figures or sympy."""
+    code = ("import sys, tyrewave, tyrewave.belt; "
+            "print(sorted(m for m in ('tyrewave.claims', 'tyrewave.errata', 'tyrewave.figures', 'tyrewave.audit', "
+            "'sympy', 'matplotlib') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+    import tyrewave.claims
+    assert tyrewave.claims.CLAIMS  # still reachable as an attribute of the package
 
 
 def test_the_module_finder_resolves_subpackages():

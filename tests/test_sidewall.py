@@ -506,3 +506,14 @@ def test_paper_spectrum_is_the_curved_sidewall_below_and_the_tension_limit_above
                     sw.tension_limit_stiffness(w[2:], s, belt_wave_speed=50.0)[0])
     with pytest.raises(ValueError, match="belt_wave_speed"):
         sw.paper_spectrum(w, s, belt_wave_speed=0.0)
+
+
+def test_the_tension_wave_speed_is_the_membrane_limit_of_the_sidewall_wavenumber():
+    """c_T = (N_y / mu_s)^(1/2): the travelling root of (39) tends to omega / c_T as B_s -> 0."""
+    s = replace(SIDEWALL_TABLE_1, bending_stiffness=1e-9, bending_loss_factor=0.0, tension_loss_factor=0.0)
+    w = 2 * np.pi * np.array([300.0, 1000.0])
+    k1 = sw.out_of_plane_wavenumbers(w, s)[:, 0]
+    assert_allclose(k1.real, w / sw.tension_wave_speed(s), rtol=1e-6)
+    theta = 0.9 * sw.equilibrium_angle(s)
+    assert sw.tension_wave_speed(s, theta=theta) == pytest.approx(
+        np.sqrt(sw.sidewall_tension(theta, s) / s.mass_per_area))

@@ -1,4 +1,5 @@
-"""Command line: ``python -m tyrewave figure P1-4 --png F --csv F``, ``figures --out DIR``, ``claims``."""
+"""Command line: ``python -m tyrewave figure ID --png F --csv F``, ``figures --out DIR``, ``figures --list``,
+``claims [--json] [--chapter C]`` and ``explore``."""
 
 import argparse
 import errno

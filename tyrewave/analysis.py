@@ -6,7 +6,7 @@ a root with ``Re k > 0`` travels towards +x, and ``|Im k|`` is its decay per met
 
 import numpy as np
 
-__all__ = ["travelling", "geometric_mean"]
+__all__ = ["travelling", "geometric_mean", "band_centre"]
 
 
 def travelling(k):
@@ -43,3 +43,21 @@ def geometric_mean(values):
         ``exp(mean(ln |v|))``, in the unit of ``values``.
     """
     return float(np.exp(np.mean(np.log(np.abs(values)))))
+
+
+def band_centre(f_low, f_high):
+    """The geometric centre of a frequency band, ``sqrt(f_low f_high)``, where a statement about the band is checked.
+
+    Parameters
+    ----------
+    f_low, f_high : float
+        The band's ends [Hz], ``0 < f_low <= f_high``.
+
+    Returns
+    -------
+    float
+        The centre [Hz]: the middle of the band on a logarithmic frequency axis.
+    """
+    if not 0 < f_low <= f_high:
+        raise ValueError(f"the band needs 0 < f_low <= f_high [Hz], got {f_low!r} and {f_high!r}")
+    return float(np.sqrt(f_low * f_high))

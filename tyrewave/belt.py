@@ -32,8 +32,10 @@ from . import _validate
 from .conventions import complex_modulus, outgoing_root
 from .foundation import belt_moduli as _moduli
 from .foundation import modal_stiffness, sidewall_modal_stiffness
+from .parameters import BELT_MODULUS_X, RUBBER_DENSITY
 
 __all__ = [
+    "longitudinal_wave_speed",
     "CharacteristicWavenumbers",
     "characteristic_wavenumbers",
     "dispersion_coefficients",
@@ -601,3 +603,31 @@ def rotational_cut_on(belt):
     if belt.rotary_inertia == 0 or np.isinf(belt.shear_stiffness):
         return np.inf
     return np.sqrt(belt.shear_stiffness / belt.rotary_inertia) / (2 * np.pi)
+
+
+def longitudinal_wave_speed(modulus=BELT_MODULUS_X, density=RUBBER_DENSITY):
+    r"""Speed of a longitudinal (rod) wave, P1 (15): the speed the rotational wave approaches in a symmetric section.
+
+    .. math::
+
+        c_l = \sqrt{E / \rho}
+
+    Parameters
+    ----------
+    modulus : float, optional
+        Young's modulus E [N/m^2], > 0; the belt's E_x of P1 Table 1 by default
+        (:data:`tyrewave.parameters.BELT_MODULUS_X`).
+    density : float, optional
+        Density rho [kg/m^3], > 0; the tyre rubber's of P1 Table 1 by default
+        (:data:`tyrewave.parameters.RUBBER_DENSITY`).
+
+    Returns
+    -------
+    float
+        c_l [m/s].
+    """
+    if not (np.isfinite(modulus) and modulus > 0):
+        raise ValueError(f"modulus must be finite and > 0 [N/m^2], got {modulus!r}")
+    if not (np.isfinite(density) and density > 0):
+        raise ValueError(f"density must be finite and > 0 [kg/m^3], got {density!r}")
+    return float(np.sqrt(modulus / density))

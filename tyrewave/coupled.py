@@ -71,7 +71,7 @@ from . import belt as _belt
 from . import crossbelt as _crossbelt
 from . import sidewall as _sidewall
 from .analysis import geometric_mean
-from .foundation import belt_moduli
+from .foundation import belt_moduli, modal_stiffness
 # the test rig of P2 section 5, re-exported here under its old names
 from .parameters import HUB_MASS, PAD_DIAMETER, PAD_MASS, belt_tension_from_pressure
 
@@ -138,8 +138,8 @@ def at_pressure(belt, sidewall, pressure):
     sidewall's membrane tension P l_s / (2 theta_0) (P2 (2), (56)), which is
     what pulls on the belt edges; the sidewall's pressure stiffness (17) and
     tension across it follow from its ``pressure``. The geometry (theta_0) does
-    not change with pressure. At 2 bar this gives N_x = 6.0e4 N/m (Table 1:
-    5.9e4) and N_y = 1.86e4 N/m (the preset: 2.0e4).
+    not change with pressure. At 2 bar these differ a little from the presets, which take
+    Table 1's N_x and its sidewall tension N_s for N_y (:data:`tyrewave.parameters.TABLE_1`).
 
     .. math::
 
@@ -452,7 +452,7 @@ def _cos_transform(k, f, x):
     return np.sum(fa * d_sin + (fb - fa) / h * (h * np.sin(b * x) / x + d_cos))
 
 
-def _integral_mobility(w, belt, sidewall, m, xs, opt):
+def _integral_mobility_at(w, belt, sidewall, m, xs, opt):
     """``b w_dot_m(x) / F_0`` at one frequency by the Fourier integral over k, the sidewall at each k.
 
     The belt's equations (P1 (3)-(7), (9)) for ``w = W exp(-i k x)`` with the modal foundation
@@ -466,7 +466,7 @@ def _integral_mobility(w, belt, sidewall, m, xs, opt):
                         np.geomspace(_K_LINEAR * k1, _K_MAX * k1, _N_TAIL)])
     Ks = _passive(_sidewall.straight_stiffness(np.full(k.shape, w), sidewall, kx=k, bending=opt.bending,
                                                form=opt.sidewall_form)[0])
-    K, _ = _crossbelt.modal_stiffness(np.full(k.shape, w), belt, m=m, sidewall_stiffness=Ks)
+    K, _ = modal_stiffness(np.full(k.shape, w), belt, m=m, sidewall_stiffness=Ks)
     R = B * k**2 - w**2 * belt.rotary_inertia
     D = k**2 * R / (1 + sx * R) + N * k**2 - w**2 * belt.mass_per_area + K
     f = 1.0 / D
@@ -537,7 +537,7 @@ def _mobility(omega, belt, sidewall, m, xs, method, opt):
         return _roots_mobility(omega, belt, m, xs, _solve(omega, belt, sidewall, m, opt)[0])
     if opt.belt_wave_speed is not None:
         raise ValueError("belt_wave_speed applies to method='roots'; the integral takes the sidewall at every k")
-    return _mobility_integral(omega, belt, sidewall, m, xs, opt)
+    return _integral_mobility_spectrum(omega, belt, sidewall, m, xs, opt)
 
 
 def _roots_mobility(omega, belt, m, xs, Ks):
@@ -545,8 +545,9 @@ def _roots_mobility(omega, belt, m, xs, Ks):
     return np.stack([_crossbelt.modal_mobility(omega, belt, x, m=m, sidewall_stiffness=Ks) for x in xs], axis=-1)
 
 
-def _mobility_integral(omega, belt, sidewall, m, xs, opt):
-    """The integral method at the distances xs: shape omega.shape + (len(xs),)."""
+def _integral_mobility_spectrum(omega, belt, sidewall, m, xs, opt):
+    """The integral method over a spectrum (:func:`_integral_mobility_at` at each frequency), at the distances
+    xs: shape omega.shape + (len(xs),)."""
     w, above = _regimes(omega, sidewall, opt.model)
     m = _validate.mode_order(m)
     xs = [float(_validate.position(x)) for x in xs]
@@ -556,7 +557,7 @@ def _mobility_integral(omega, belt, sidewall, m, xs, opt):
         out[below] = _roots_mobility(w[below], belt, m, xs, _sidewall.dynamic_stiffness(w[below], sidewall))
     flat = out.reshape(-1, len(xs))
     for i in np.flatnonzero(above.ravel()):
-        flat[i] = _integral_mobility(float(w.ravel()[i]), belt, sidewall, m, xs, opt)
+        flat[i] = _integral_mobility_at(float(w.ravel()[i]), belt, sidewall, m, xs, opt)
     return out
 
 
@@ -779,7 +780,7 @@ def gap_frequencies(sidewall):
     Returns
     -------
     f_low, f_high : float
-        The edges of the band [Hz] (for the P2 preset about 214 and 350 Hz).
+        The edges of the band [Hz].
     """
     s = replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0)
     def phase(f):

@@ -5,20 +5,20 @@ computed there (sympy, numbers from the package), and each ``test`` would fail
 if the package used the printed form.
 """
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from . import coupled as _coupled
 from . import crossbelt as _crossbelt
 from . import sidewall as _sidewall
 from .belt import crossover_frequencies
-from .parameters import B_S_TABLE_1, SIDEWALL_TABLE_1, TABLE_1
+from .parameters import B_S_TABLE_1, SIDEWALL_TABLE_1, TABLE_1, with_table_1_bending
 
 __all__ = ["Erratum", "ERRATA"]
 
 _F_TB, _F_BS = (crossover_frequencies(TABLE_1)[k] for k in ("tension-bending", "bending-shear"))
 #: P2's sidewall with P1 Table 1's B_s under the P1 Table 1 belt: its own resonance, the ring frequency, and
 #: the m = 6 cut-on without and with it [Hz] (P1-eq44-sidewall-sign).
-_S17 = replace(SIDEWALL_TABLE_1, bending_stiffness=B_S_TABLE_1)
+_S17 = with_table_1_bending(SIDEWALL_TABLE_1)
 _F_OWN, _F_RING = _sidewall.own_resonance(_S17), _sidewall.ring_frequency(_S17)
 _F6_FREE, _F6_HELD = _crossbelt.cut_on_frequency(TABLE_1, m=6), _coupled.cut_on_frequency(TABLE_1, _S17, m=6)
 

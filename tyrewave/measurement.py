@@ -20,9 +20,9 @@ showing where the method fails:
   phase no longer grows as k dx.
 * ``excitation="point"``: the pad as a point force on the midline instead of a
   line force across the width. It drives the cross-belt modes of P1 section 4
-  as well, which cut on one after another (m = 2 at about 230 Hz on the inflated
-  belt, about 110 Hz on the uninflated test tyre): several waves at once, each
-  with its own speed.
+  as well, which cut on one after another (m = 2 first, lower on the uninflated
+  test tyre than on the inflated belt): several waves at once, each with its own
+  speed.
 """
 
 from dataclasses import dataclass
@@ -32,7 +32,7 @@ import numpy as np
 from . import _validate
 from . import belt as _belt
 from . import crossbelt as _crossbelt
-from .parameters import BELT_MODULUS_X, RUBBER_DENSITY
+from .parameters import P1_EXPERIMENT
 
 __all__ = [
     "radial_mobility",
@@ -48,8 +48,8 @@ __all__ = [
     "PAPER_SPAN_HZ",
 ]
 
-#: The analyser span of P1 section 5, "0-6.4 kHz" [Hz].
-PAPER_SPAN_HZ = 6400.0
+#: The analyser span of P1 section 5, "0-6.4 kHz" [Hz] (:data:`tyrewave.parameters.P1_EXPERIMENT`).
+PAPER_SPAN_HZ = P1_EXPERIMENT.span
 
 
 def _check_positions(x):
@@ -337,7 +337,8 @@ class VirtualMeasurement:
         return fit_phase_slope(self.f, self.phase, self.dx, band, weights=self.coherence)
 
 
-def virtual_experiment(belt, *, method="radial", first=0.3, spacing=0.15, averages=40, noise=0.01, seed=0,
+def virtual_experiment(belt, *, method="radial", first=P1_EXPERIMENT.first, spacing=P1_EXPERIMENT.spacing,
+                       averages=P1_EXPERIMENT.averages, noise=P1_EXPERIMENT.noise, seed=P1_EXPERIMENT.seed,
                        ring=True, excitation="line", span=PAPER_SPAN_HZ, lines=800, m_max=20,
                        common_mode=1.0):
     """Simulate the wave-speed measurement of P1 section 5, (50)-(54), on the model belt.
@@ -389,7 +390,7 @@ def virtual_experiment(belt, *, method="radial", first=0.3, spacing=0.15, averag
         combine = None
     else:
         beta = rotation_response(w, belt, x, **kw)
-        c_l = np.sqrt(BELT_MODULUS_X / RUBBER_DENSITY)  # P1 Table 1: E_x and rho, the neutral axis's longitudinal wave
+        c_l = _belt.longitudinal_wave_speed()  # P1 (15), E_x and rho of P1 Table 1: the neutral axis's rod wave
         # the axis motion as large as the rotation at each line: a level set over the whole span would
         # be set by the ring's lowest resonances and, through the channels' noise floor, bury the mid band
         scale = common_mode * np.sqrt(np.mean(np.abs(beta) ** 2, axis=1, keepdims=True))

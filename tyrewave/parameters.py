@@ -12,7 +12,8 @@ import numpy as np
 __all__ = ["Belt", "Sidewall", "plate_bending_stiffness", "TABLE_1", "P1_TEST_TYRE", "SIDEWALL_TABLE_1",
            "SIDEWALL_FIG7", "belt_tension_from_pressure", "BAR", "TABLE_1_ROWS", "B_S_TABLE_1", "BELT_MODULUS_X",
            "RUBBER_DENSITY", "SECOND_MOMENT_PER_WIDTH", "BELT_WAVE_SPEED", "HUB_MASS", "PAD_DIAMETER", "PAD_MASS",
-           "MEASURED_PAD_STIFFNESS", "SPEED_OF_SOUND_AIR", "SIDEWALL_MODULUS_SECTION_3"]
+           "MEASURED_PAD_STIFFNESS", "SPEED_OF_SOUND_AIR", "SIDEWALL_MODULUS_SECTION_3", "LOSS_FACTOR",
+           "SIDEWALL_FIG14", "with_table_1_bending", "Experiment", "P1_EXPERIMENT"]
 
 #: One bar [Pa].
 BAR = 1.0e5
@@ -163,6 +164,9 @@ MEASURED_PAD_STIFFNESS = 3.16e5
 #: Speed of sound in air at 20 degC [m/s]: P1 sections 1 and 2.3 (the horn, subsonic waves) and P2's
 #: cavity resonance (section 5.2).
 SPEED_OF_SOUND_AIR = 343.0
+#: P1 section 6: "realistic loss factors of 0.15 were used in the modelling" [-]; the presets put it on
+#: the rubber's bending and shear (TABLE_1 says why not on the tensions).
+LOSS_FACTOR = 0.15
 #: The sidewall modulus E_s [N/m^2] that P2 section 3 uses for its longitudinal wave speed and its
 #: estimate of the regime change (56); P2 Figure 12's caption gives 6.7e7 (the presets' E_s).
 SIDEWALL_MODULUS_SECTION_3 = 3.0e7
@@ -194,19 +198,19 @@ SIDEWALL_MODULUS_SECTION_3 = 3.0e7
 #:   gives no values); N_y = N_s = 2.0e4 N/m, the sidewall tension of Table 1,
 #:   which pulls on the belt edges across the width.
 TABLE_1 = Belt(
-    bending_stiffness=106.9,
-    shear_stiffness=3.0e5,
-    tension=5.90e4,
-    mass_per_area=16.0,
+    bending_stiffness=_table_1_value("B_x", "Static"),
+    shear_stiffness=_table_1_value("S_x", "1000 Hz"),
+    tension=_table_1_value("N_x", "Static"),
+    mass_per_area=_table_1_value("mu_x"),
     rotary_inertia=RUBBER_DENSITY * SECOND_MOMENT_PER_WIDTH,
-    width=0.16,
-    radius=0.3,
-    bending_loss_factor=0.15,
-    shear_loss_factor=0.15,
+    width=_table_1_value("b"),
+    radius=_table_1_value("R"),
+    bending_loss_factor=LOSS_FACTOR,
+    shear_loss_factor=LOSS_FACTOR,
     tension_loss_factor=0.0,
-    bending_stiffness_y=3.8,
-    shear_stiffness_y=3.0e5,
-    tension_y=2.0e4,
+    bending_stiffness_y=_table_1_value("B_y", "Static"),
+    shear_stiffness_y=_table_1_value("S_x", "1000 Hz"),
+    tension_y=_table_1_value("N_s", "Static"),
     rotary_inertia_y=RUBBER_DENSITY * SECOND_MOMENT_PER_WIDTH,
 )
 
@@ -304,9 +308,52 @@ _E_S, _T_S = 6.7e7, 7e-3
 #:   1300 Hz needs B_s below 1 N m (with its E_s = 3e7), far from 17 N m. The chapters show 17 N m beside it.
 #: * tension_loss_factor: 0, for the reason of TABLE_1's (the pressure's tension).
 SIDEWALL_TABLE_1 = Sidewall(
-    length=0.1, width=0.16, pressure=2 * BAR, bending_stiffness=plate_bending_stiffness(_E_S, _T_S), modulus=_E_S,
-    density=RUBBER_DENSITY, thickness=_T_S, bending_loss_factor=0.15,
+    length=_table_1_value("l_s"), width=_table_1_value("b"), pressure=2 * BAR,
+    bending_stiffness=plate_bending_stiffness(_E_S, _T_S), modulus=_E_S, density=RUBBER_DENSITY, thickness=_T_S,
+    bending_loss_factor=_table_1_value("eta_1", "Dynamic"),
 )
 
 #: The sidewall of P2 Figures 7 and 8 (b = 0.2 m, l_s = 0.08 m, 2 bar), otherwise as SIDEWALL_TABLE_1.
 SIDEWALL_FIG7 = replace(SIDEWALL_TABLE_1, length=0.08, width=0.2)
+#: The sidewall of P2 Figures 14 and 15 (l_s = 0.08 m, b = 0.16 m, 2 bar), otherwise as SIDEWALL_TABLE_1.
+SIDEWALL_FIG14 = replace(SIDEWALL_FIG7, width=SIDEWALL_TABLE_1.width)
+
+
+def with_table_1_bending(sidewall):
+    """The sidewall with P1 Table 1's B_s = 17 N m (700 Hz) in place of the presets' thin plate.
+
+    The alternative the chapters show beside the presets' B_s = E_s t_s^3 / 12 (SIDEWALL_TABLE_1
+    says why the presets take the thin plate).
+
+    Parameters
+    ----------
+    sidewall : Sidewall
+        Any sidewall.
+
+    Returns
+    -------
+    Sidewall
+        ``replace(sidewall, bending_stiffness=B_S_TABLE_1)``.
+    """
+    return replace(sidewall, bending_stiffness=B_S_TABLE_1)
+
+
+@dataclass(frozen=True, kw_only=True)
+class Experiment:
+    """The set-up of P1 section 5's wave-speed measurements, as the virtual experiment takes it.
+
+    P1 gives the analyser span (0-6.4 kHz), the transducers' distance from the pad and their
+    spacing (P1 Figures 12, 14); the averages and the noise floor stand for a careful
+    measurement (the paper gives neither); the seed makes the book's runs repeatable.
+    """
+
+    first: float = 0.3  #: distance of the first transducer (pair) from the pad [m]
+    spacing: float = 0.15  #: spacing Delta x of the two transducers (pairs) [m]
+    averages: int = 40  #: number of averaged records [-]
+    noise: float = 0.01  #: noise floor, as a fraction of the signal [-]
+    seed: int = 0  #: random seed of the noise
+    span: float = 6400.0  #: analyser span [Hz], 0-6.4 kHz (P1 section 5)
+
+
+#: P1 section 5's set-up (:class:`Experiment`): the virtual experiment's defaults.
+P1_EXPERIMENT = Experiment()

@@ -32,6 +32,7 @@ __all__ = [
     "longitudinal_stiffness", "out_of_plane_wavenumbers", "out_of_plane_wavenumbers_approx", "out_of_plane_stiffness",
     "out_of_plane_stiffness_matrix", "out_of_plane_limits", "regime_frequency", "straight_stiffness",
     "transfer_contributions", "above_ring_frequency", "tension_limit_stiffness", "paper_spectrum",
+    "tension_wave_speed",
 ]
 
 
@@ -542,6 +543,30 @@ def sidewall_tension(theta, sidewall):
         loss factor is applied where it is used).
     """
     return sidewall.pressure * arc_radius(theta, sidewall)
+
+
+def tension_wave_speed(sidewall, *, theta=None):
+    r"""Speed of the tension (membrane) wave across the sidewall, c_T = (N_y / mu_s)^(1/2), P2 after (59) [m/s].
+
+    .. math::
+
+        c_T = \sqrt{N_y / \mu_s}, \qquad N_y = P R_s \quad \text{(P2 (2))}
+
+    Parameters
+    ----------
+    sidewall : Sidewall
+        The sidewall (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
+    theta : float, optional
+        Half-angle of the sidewall arc [rad], in (0, pi/2]; by default the unloaded
+        equilibrium angle theta_0 of P2 (12) (:func:`equilibrium_angle`).
+
+    Returns
+    -------
+    float
+        c_T [m/s], with the lossless tension (0 at 0 bar).
+    """
+    t = _theta0(sidewall, theta)
+    return float(np.sqrt(np.real(sidewall_tension(t, sidewall)) / sidewall.mass_per_area))
 
 
 #: Below this angle [rad] the energy mass is evaluated from its series (its closed form loses digits as theta^-4).

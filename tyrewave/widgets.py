@@ -21,7 +21,8 @@ from . import measurement as _measurement
 from . import sidewall as _sidewall
 from . import figures as _figures
 from .figures.render import LiveFigure, display
-from .parameters import BAR, BELT_WAVE_SPEED, P1_TEST_TYRE, SIDEWALL_TABLE_1, TABLE_1, plate_bending_stiffness
+from .parameters import (BAR, BELT_WAVE_SPEED, HUB_MASS, P1_EXPERIMENT, P1_TEST_TYRE, PAD_DIAMETER, SIDEWALL_TABLE_1,
+                         TABLE_1, plate_bending_stiffness)
 
 __all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "ExperimentExplorer", "SidewallExplorer",
            "dispersion_explorer", "mobility_explorer", "crossbelt_explorer", "experiment_explorer",
@@ -304,13 +305,13 @@ class ExperimentExplorer(Explorer):
 
     def make_controls(self):
         return {
-            "spacing_mm": _slider(W.FloatSlider, "Spacing dx [mm]", value=150.0, min=20.0, max=400.0, step=5.0,
-                                  readout_format=".0f"),
-            "first_mm": _slider(W.FloatSlider, "First transducer from pad [mm]", value=300.0, min=0.0, max=800.0,
-                                step=10.0, readout_format=".0f"),
-            "noise": _slider(W.FloatLogSlider, "Noise floor (relative)", value=0.01, base=10, min=-4, max=0,
-                             step=0.25),
-            "averages": _slider(W.IntSlider, "Averages", value=40, min=1, max=200),
+            "spacing_mm": _slider(W.FloatSlider, "Spacing dx [mm]", value=P1_EXPERIMENT.spacing * 1e3, min=20.0,
+                                  max=400.0, step=5.0, readout_format=".0f"),
+            "first_mm": _slider(W.FloatSlider, "First transducer from pad [mm]", value=P1_EXPERIMENT.first * 1e3,
+                                min=0.0, max=800.0, step=10.0, readout_format=".0f"),
+            "noise": _slider(W.FloatLogSlider, "Noise floor (relative)", value=P1_EXPERIMENT.noise, base=10, min=-4,
+                             max=0, step=0.25),
+            "averages": _slider(W.IntSlider, "Averages", value=P1_EXPERIMENT.averages, min=1, max=200),
             "ring": W.Checkbox(value=True, description="Belt closed into a ring", style=_STYLE, layout=_LAYOUT),
             "point": W.Checkbox(value=False, description="Pad as a point force (cross-belt modes)", style=_STYLE,
                                 layout=_LAYOUT),
@@ -439,8 +440,8 @@ class HubExplorer(Explorer):
         return {
             "pressure_bar": _pressure_slider(),
             "aspect": _aspect_slider(),
-            "hub_mass": _log_slider("Hub mass M [kg]", _coupled.HUB_MASS, 1.0, 300.0),
-            "pad_mm": _slider(W.FloatSlider, "Pad diameter b_p [mm]", value=_coupled.PAD_DIAMETER * 1e3, min=20.0,
+            "hub_mass": _log_slider("Hub mass M [kg]", HUB_MASS, 1.0, 300.0),
+            "pad_mm": _slider(W.FloatSlider, "Pad diameter b_p [mm]", value=PAD_DIAMETER * 1e3, min=20.0,
                               max=300.0, step=5.0, readout_format=".0f"),
         }
 

@@ -9,7 +9,7 @@ from .. import sidewall as _sidewall
 from ..analysis import geometric_mean
 from ..parameters import SIDEWALL_TABLE_1, TABLE_1
 from ._ledger import ABOUT, ORDER_OF, Kind, claim, explanation, fact, model_value
-from ._shared import _hz, _regime_bs, _sidewall_static, _table_bs, _theta0
+from ._shared import hz, regime_bending_stiffness, static_stiffness, with_table_1_bending, theta0
 
 
 def _cut_on_change(m, sidewall=SIDEWALL_TABLE_1):
@@ -117,7 +117,7 @@ def rotational_3_5k():
         "('much less' as at most half)",
 )
 def belt_wave_transfer(band=(600.0, 2000.0)):
-    w = _hz(np.geomspace(*band, 60))
+    w = hz(np.geomspace(*band, 60))
     kx = _coupled.wavenumbers(w, TABLE_1, SIDEWALL_TABLE_1, model="above")[:, 0].real
     travelling = _sidewall.straight_stiffness(w, SIDEWALL_TABLE_1, kx=kx)[1]
     in_phase = _sidewall.straight_stiffness(w, SIDEWALL_TABLE_1, kx=0.0)[1]
@@ -154,22 +154,22 @@ def resonance_100(sidewall=SIDEWALL_TABLE_1):
 
 @fact
 def _Ks0():
-    return _sidewall_static(SIDEWALL_TABLE_1)
+    return static_stiffness(SIDEWALL_TABLE_1)
 
 
 @fact
 def _Ks0_pressure():
-    return float(_sidewall.tension_stiffness(_theta0(), SIDEWALL_TABLE_1).real)
+    return float(_sidewall.tension_stiffness(theta0(), SIDEWALL_TABLE_1).real)
 
 
 @fact
 def _Ks0_bending():
-    return float(_sidewall.arc_bending_stiffness(_theta0(), SIDEWALL_TABLE_1).real)
+    return float(_sidewall.arc_bending_stiffness(theta0(), SIDEWALL_TABLE_1).real)
 
 
 @fact
 def _Ks0_table():
-    return _sidewall_static(_table_bs(SIDEWALL_TABLE_1))
+    return static_stiffness(with_table_1_bending(SIDEWALL_TABLE_1))
 
 
 @fact
@@ -179,12 +179,12 @@ def _belt_line_mass():
 
 @fact
 def _Ks_130():
-    return _hz(130.0) ** 2 * TABLE_1.width * TABLE_1.mass_per_area
+    return hz(130.0) ** 2 * TABLE_1.width * TABLE_1.mass_per_area
 
 
 @fact
 def _m_dyn():
-    return float(_sidewall.dynamic_mass(_theta0(), SIDEWALL_TABLE_1))
+    return float(_sidewall.dynamic_mass(theta0(), SIDEWALL_TABLE_1))
 
 
 @fact
@@ -204,12 +204,12 @@ def _f_cut0_paper_mass():
 
 @fact
 def _f_cut0_table():
-    return _coupled.belt_sidewall_resonance(TABLE_1, _table_bs(SIDEWALL_TABLE_1))
+    return _coupled.belt_sidewall_resonance(TABLE_1, with_table_1_bending(SIDEWALL_TABLE_1))
 
 
 @fact
 def _Bs_for_1k():
-    return _regime_bs(1000.0)
+    return regime_bending_stiffness(1000.0)
 
 
 @fact
@@ -224,27 +224,27 @@ def _m6_free():
 
 @fact
 def _m2_table():
-    return float(_coupled.cut_on_frequency(TABLE_1, _table_bs(SIDEWALL_TABLE_1), m=2))
+    return float(_coupled.cut_on_frequency(TABLE_1, with_table_1_bending(SIDEWALL_TABLE_1), m=2))
 
 
 @fact
 def _m6_table():
-    return float(_coupled.cut_on_frequency(TABLE_1, _table_bs(SIDEWALL_TABLE_1), m=6))
+    return float(_coupled.cut_on_frequency(TABLE_1, with_table_1_bending(SIDEWALL_TABLE_1), m=6))
 
 
 @fact
 def _unchanged_table():
-    return max(_cut_on_change(m, _table_bs(SIDEWALL_TABLE_1)) for m in (2, 4, 6))
+    return max(_cut_on_change(m, with_table_1_bending(SIDEWALL_TABLE_1)) for m in (2, 4, 6))
 
 
 @fact
 def _c_T():
-    return float(np.sqrt(_sidewall.sidewall_tension(_theta0(), SIDEWALL_TABLE_1) / SIDEWALL_TABLE_1.mass_per_area))
+    return _sidewall.tension_wave_speed(SIDEWALL_TABLE_1)
 
 
 @fact
 def _Ks_over_130():
-    return 2 * _sidewall_static(SIDEWALL_TABLE_1) / (_hz(130.0) ** 2 * TABLE_1.width * TABLE_1.mass_per_area)
+    return 2 * static_stiffness(SIDEWALL_TABLE_1) / (hz(130.0) ** 2 * TABLE_1.width * TABLE_1.mass_per_area)
 
 
 # -- the explanation the notes of this chapter and of "tyre_test" lean on (EXPLANATIONS) --------------------

@@ -9,21 +9,21 @@ from .. import belt as _belt
 from .. import crossbelt as _crossbelt
 from ..parameters import TABLE_1
 from ._ledger import ABOUT, NO_PROPAGATION, SPECTRUM, STIFFNESS_PHASE, Kind, claim, fact, model_value
-from ._shared import _centre, _hz
+from ._shared import band_centre, hz
 
 #: Below the m = 2 cut-on (P1's 300 Hz) and above it, to the spectrum's end [Hz].
-_BELOW_CUT_ON = _centre(SPECTRUM[0], 300)
-_ABOVE_CUT_ON = _centre(300, SPECTRUM[1])
+_BELOW_CUT_ON = band_centre(SPECTRUM[0], 300)
+_ABOVE_CUT_ON = band_centre(300, SPECTRUM[1])
 
 
 def _modal(f, m, x=0.0, belt=TABLE_1):
     """The mode-m modal mobility b w_dot_m(x) / F_0 at f [Hz], x [m] from the force (P1 section 4)."""
-    return complex(_crossbelt.modal_mobility(_hz(f), belt, x, m=m))
+    return complex(_crossbelt.modal_mobility(hz(f), belt, x, m=m))
 
 
 def _crossbelt_decay(f):
     """Im k_1 of m = 0 and m = 2 at f, times 1 m [-] (the decay exponents of the two waves)."""
-    return [float(_belt.wavenumbers(_hz(f), TABLE_1, m=m)[0].imag) for m in (0, 2)]
+    return [float(_belt.wavenumbers(hz(f), TABLE_1, m=m)[0].imag) for m in (0, 2)]
 
 
 def _twice_ratio_sweep():
@@ -52,7 +52,7 @@ def m2_cut_on(belt=TABLE_1):
     how="Re k1(m = 2) / Re k1(m = 0) at {f:.0f kHz}",
 )
 def m2_joins_m0(f=1000.0):
-    return float(_belt.wavenumbers(_hz(f), TABLE_1, m=2)[0].real / _belt.wavenumbers(_hz(f), TABLE_1, m=0)[0].real)
+    return float(_belt.wavenumbers(hz(f), TABLE_1, m=2)[0].real / _belt.wavenumbers(hz(f), TABLE_1, m=0)[0].real)
 
 
 @claim(

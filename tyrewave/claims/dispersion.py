@@ -7,16 +7,16 @@ import numpy as np
 from .. import belt as _belt
 from .. import crossbelt as _crossbelt
 from ..analysis import travelling
-from ..parameters import BAR, BELT_MODULUS_X, RUBBER_DENSITY, TABLE_1, belt_tension_from_pressure
+from ..parameters import BAR, TABLE_1, belt_tension_from_pressure
 from ._ledger import ABOUT, ARITHMETIC, SPECTRUM, Kind, claim, explanation, fact, model_value
-from ._shared import SPEED_OF_SOUND_AIR, _asymptote_crossing, _centre, _crossover, _hz, _phase_speed
+from ._shared import SPEED_OF_SOUND_AIR, asymptote_crossing, band_centre, crossover, hz, phase_speed_at
 
 _UNTENSIONED = replace(TABLE_1, tension=0.0)
 
 
 def _log_slope(f, belt, root=0):
     """d ln Re k / d ln omega of a root at f [Hz], by a centred difference of 1 %."""
-    k = _belt.wavenumbers(_hz([f / 1.01, f * 1.01]), belt)[:, root].real
+    k = _belt.wavenumbers(hz([f / 1.01, f * 1.01]), belt)[:, root].real
     return float(np.log(k[1] / k[0]) / np.log(1.01**2))
 
 
@@ -31,7 +31,7 @@ def _root1_limit(belt=TABLE_1):
     0.5, "-", Kind.ABOUT, ABOUT,
     how="d ln Re k1 / d ln omega at {f:.0f Hz}, untensioned belt",
 )
-def bending_slope(f=_centre(10, 1000), belt=_UNTENSIONED):
+def bending_slope(f=band_centre(10, 1000), belt=_UNTENSIONED):
     return _log_slope(f, belt)
 
 
@@ -41,7 +41,7 @@ def bending_slope(f=_centre(10, 1000), belt=_UNTENSIONED):
     1.0, "-", Kind.ABOUT, ABOUT,
     how="d ln Re k1 / d ln omega at {f:.2g kHz}, untensioned belt",
 )
-def shear_slope(f=_centre(1500, 10000), belt=_UNTENSIONED):
+def shear_slope(f=band_centre(1500, 10000), belt=_UNTENSIONED):
     return _log_slope(f, belt)
 
 
@@ -106,8 +106,8 @@ def tension_dominates_200():
     60.0, "m/s", Kind.ABOUT, ABOUT,
     how="omega / Re k1 at {f:.0f Hz}, Table 1 with losses",
 )
-def phase_speed_tension(f=_centre(10, 200)):
-    return _phase_speed(f)
+def phase_speed_tension(f=band_centre(10, 200)):
+    return phase_speed_at(f)
 
 
 @claim(
@@ -116,8 +116,8 @@ def phase_speed_tension(f=_centre(10, 200)):
     100.0, "m/s", Kind.ABOUT, ABOUT,
     how="omega / Re k1 at {f:.0f Hz}",
 )
-def phase_speed_bending(f=_centre(200, 4000)):
-    return _phase_speed(f)
+def phase_speed_bending(f=band_centre(200, 4000)):
+    return phase_speed_at(f)
 
 
 @claim(
@@ -144,8 +144,8 @@ def shear_above_4000():
          "2's limits, {c_limits_mean:.0f} m/s.",
     cause="physics",
 )
-def phase_speed_shear(f=_centre(4000, SPECTRUM[1])):
-    return _phase_speed(f)
+def phase_speed_shear(f=band_centre(4000, SPECTRUM[1])):
+    return phase_speed_at(f)
 
 
 @claim(
@@ -156,8 +156,8 @@ def phase_speed_shear(f=_centre(4000, SPECTRUM[1])):
     note="Root 2 tends to sqrt(B / rho I) = {c_c:.0f} m/s from above.",
     cause="physics",
 )
-def phase_speed_rotational(f=_centre(4000, SPECTRUM[1])):
-    return _phase_speed(f, root=1)
+def phase_speed_rotational(f=band_centre(4000, SPECTRUM[1])):
+    return phase_speed_at(f, root=1)
 
 
 @claim(
@@ -166,8 +166,8 @@ def phase_speed_rotational(f=_centre(4000, SPECTRUM[1])):
     60.0, "m/s", Kind.AT_MOST, 0.0,
     how="omega / Re k1 at {f:.0f Hz}, tension = 0",
 )
-def untensioned_slower(f=_centre(SPECTRUM[0], 200)):
-    return _phase_speed(f, _UNTENSIONED)
+def untensioned_slower(f=band_centre(SPECTRUM[0], 200)):
+    return phase_speed_at(f, _UNTENSIONED)
 
 
 @claim(
@@ -181,7 +181,7 @@ def untensioned_slower(f=_centre(SPECTRUM[0], 200)):
     cause="physics",
 )
 def subsonic(band=SPECTRUM):
-    w = _hz(np.geomspace(*band, 400))
+    w = hz(np.geomspace(*band, 400))
     k = _belt.wavenumbers(w, TABLE_1)
     return float(np.max(np.where(travelling(k), w[:, None] / k.real, 0.0)))
 
@@ -227,7 +227,7 @@ def rotational_2k():
 @claim(
     "P1-6-rotational-longitudinal", "P1 section 6, eq. (15)",
     "The rotational wave travels at speeds close to that of a longitudinal wave.",
-    float(np.sqrt(BELT_MODULUS_X / RUBBER_DENSITY)), "m/s", Kind.ABOUT, ABOUT,
+    _belt.longitudinal_wave_speed(), "m/s", Kind.ABOUT, ABOUT,
     how="c_c = sqrt(B / rho I) against c_l = sqrt(E_x / rho) = {c_l:.0f} m/s",
     note="Equal only for a symmetric homogeneous section, as P1 (15) says; the treaded belt's rho I (neutral axis "
          "in the wires) makes c_c = {c_c:.0f} m/s, {cc_below_cl:.0%} below c_l.",
@@ -241,37 +241,37 @@ def rotational_longitudinal():
 
 @fact
 def _f_tb():
-    return _crossover("tension-bending")
+    return crossover("tension-bending")
 
 
 @fact
 def _f_bs():
-    return _crossover("bending-shear")
+    return crossover("bending-shear")
 
 
 @fact
 def _S_over_N():
-    return _crossover("bending-shear") / _crossover("tension-bending")
+    return crossover("bending-shear") / crossover("tension-bending")
 
 
 @fact
 def _f_35_36():
-    return _asymptote_crossing(_belt.string_mobility, _belt.bending_mobility)
+    return asymptote_crossing(_belt.string_mobility, _belt.bending_mobility)
 
 
 @fact
 def _f_36_37():
-    return _asymptote_crossing(_belt.bending_mobility, _belt.shear_mobility)
+    return asymptote_crossing(_belt.bending_mobility, _belt.shear_mobility)
 
 
 @fact
 def _f4k_over_bs():
-    return 4000.0 / _crossover("bending-shear")
+    return 4000.0 / crossover("bending-shear")
 
 
 @fact
 def _f2k_over_bs():
-    return 2000.0 / _crossover("bending-shear")
+    return 2000.0 / crossover("bending-shear")
 
 
 fact(_root1_limit, name="c_limit")
@@ -279,7 +279,7 @@ fact(_root1_limit, name="c_limit")
 
 @fact
 def _c4k_short():
-    return 1 - _phase_speed(4000.0) / _root1_limit()
+    return 1 - phase_speed_at(4000.0) / _root1_limit()
 
 
 @fact
@@ -294,7 +294,7 @@ def _c_c():
 
 @fact
 def _c_l():
-    return float(np.sqrt(BELT_MODULUS_X / RUBBER_DENSITY))
+    return _belt.longitudinal_wave_speed()
 
 
 @fact
@@ -304,12 +304,12 @@ def _c_limits_mean():
 
 @fact
 def _cc_below_cl():
-    return 1 - np.sqrt(TABLE_1.bending_stiffness / TABLE_1.rotary_inertia) / np.sqrt(BELT_MODULUS_X / RUBBER_DENSITY)
+    return 1 - np.sqrt(TABLE_1.bending_stiffness / TABLE_1.rotary_inertia) / _belt.longitudinal_wave_speed()
 
 
 @fact
 def _cp1_max():
-    return float(np.max(_belt.phase_speed(_hz(np.geomspace(*SPECTRUM, 400)), TABLE_1)[:, 0]))
+    return float(np.max(_belt.phase_speed(hz(np.geomspace(*SPECTRUM, 400)), TABLE_1)[:, 0]))
 
 
 @fact
@@ -324,7 +324,7 @@ def _f_rot():
 
 @fact
 def _S_for_1500():
-    return float(_hz(1500.0) ** 2 * TABLE_1.rotary_inertia)
+    return float(hz(1500.0) ** 2 * TABLE_1.rotary_inertia)
 
 
 @fact

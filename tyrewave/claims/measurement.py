@@ -1,6 +1,5 @@
 """Claims of the chapter "measurement" (P1 sections 5 and 6): the wave speeds measured on the test tyre."""
 
-from dataclasses import replace
 
 import numpy as np
 
@@ -8,23 +7,22 @@ from .. import belt as _belt
 from .. import measurement as _measurement
 from ..parameters import P1_TEST_TYRE, TABLE_1
 from ._ledger import ABOUT, NO_RESONANCE, Kind, claim, fact
-from ._shared import _centre, _hz, _phase_speed
+from ._shared import LOSSY_TENSION, band_centre, hz, phase_speed_at
 
 
 def _virtual(method, band):
     """The group speed [m/s] of P1 section 5's virtual experiment on the test tyre, fitted over a band [Hz].
 
-    The set-up is the paper's: the tyre as a ring, the pad as a line force, transducers 0.3 and 0.45 m
-    from the pad, 40 averages, a noise floor of 1 %, seed 0.
+    The set-up is the paper's: the tyre as a ring, the pad as a line force, and the transducers, averages
+    and noise of :data:`tyrewave.parameters.P1_EXPERIMENT` (the virtual experiment's defaults).
     """
-    r = _measurement.virtual_experiment(P1_TEST_TYRE, method=method, ring=True, excitation="line", first=0.3,
-                                        spacing=0.15, averages=40, noise=0.01, seed=0)
+    r = _measurement.virtual_experiment(P1_TEST_TYRE, method=method, ring=True, excitation="line")
     return float(r.group_speed(band)[0])
 
 
 def _root1_ratio(f, belt):
     """Group over phase speed of root 1 at f [-]."""
-    w = _hz(f)
+    w = hz(f)
     return float(_belt.group_speed(w, belt)[0] / _belt.phase_speed(w, belt)[0])
 
 
@@ -58,8 +56,8 @@ def radial_group(band=(400.0, 700.0)):
          "its c_g / c_p is {cg_cp_530:.2f}, not 2. The inflated belt of Table 1 would have a phase speed of "
          "{cp_530_inflated:.0f} m/s there.",
 )
-def radial_phase(f=_centre(400, 700)):
-    return _phase_speed(f, P1_TEST_TYRE)
+def radial_phase(f=band_centre(400, 700)):
+    return phase_speed_at(f, P1_TEST_TYRE)
 
 
 @claim(
@@ -81,8 +79,8 @@ def longitudinal_group(band=(300.0, 500.0)):
          "tyre's is {cg_cp_387:.2f} at {f_longitudinal_centre:.0f} Hz. The inflated belt of Table 1 would have "
          "{cp_387_inflated:.0f} m/s.",
 )
-def longitudinal_phase(f=_centre(300, 500)):
-    return _phase_speed(f, P1_TEST_TYRE)
+def longitudinal_phase(f=band_centre(300, 500)):
+    return phase_speed_at(f, P1_TEST_TYRE)
 
 
 @claim(
@@ -105,8 +103,8 @@ def longitudinal_rotational(band=(500.0, 3000.0)):
     70.0, "m/s", Kind.ABOUT, ABOUT,
     how="model phase speed of root 1 at {f:.0f Hz}",
 )
-def speeds_70(f=_centre(100, 500)):
-    return _phase_speed(f, P1_TEST_TYRE)
+def speeds_70(f=band_centre(100, 500)):
+    return phase_speed_at(f, P1_TEST_TYRE)
 
 
 @claim(
@@ -116,7 +114,7 @@ def speeds_70(f=_centre(100, 500)):
     how="model phase speed of root 1 at {f:.0f kHz}",
 )
 def speeds_140(f=2000.0):
-    return _phase_speed(f, P1_TEST_TYRE)
+    return phase_speed_at(f, P1_TEST_TYRE)
 
 
 @claim(
@@ -138,7 +136,7 @@ def no_modal_above_500(tol=NO_RESONANCE):
 
 @fact
 def _ripple_lossy_tension():
-    return _measurement.ring_ripple_frequency(replace(TABLE_1, tension_loss_factor=0.15), 0.0,
+    return _measurement.ring_ripple_frequency(LOSSY_TENSION, 0.0,
                                               tol=no_modal_above_500.inputs["tol"])
 
 
@@ -154,7 +152,7 @@ def _cg_cp_530():
 
 @fact
 def _cp_530_inflated():
-    return _phase_speed(radial_phase.inputs["f"], TABLE_1)
+    return phase_speed_at(radial_phase.inputs["f"], TABLE_1)
 
 
 @fact
@@ -169,12 +167,12 @@ def _cg_cp_387():
 
 @fact
 def _cp_387_inflated():
-    return _phase_speed(longitudinal_phase.inputs["f"], TABLE_1)
+    return phase_speed_at(longitudinal_phase.inputs["f"], TABLE_1)
 
 
 def _test_group_speeds():
     """Group speeds [m/s] of root 1 of the test tyre over 500 Hz - 2 kHz."""
-    return _belt.group_speed(_hz(np.geomspace(500.0, 2000.0, 50)), P1_TEST_TYRE)[:, 0]
+    return _belt.group_speed(hz(np.geomspace(500.0, 2000.0, 50)), P1_TEST_TYRE)[:, 0]
 
 
 @fact

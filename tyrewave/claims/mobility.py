@@ -1,18 +1,17 @@
 """Claims of the chapter "mobility" (P1 section 3): the belt's input and transfer mobility and its asymptotes."""
 
-from dataclasses import replace
 
 import numpy as np
 
 from .. import belt as _belt
 from ..parameters import TABLE_1
 from ._ledger import ABOUT, EQUAL_PARTS, PURELY_REAL, SPECTRUM, Kind, claim, fact, model_value
-from ._shared import _asymptote_crossing, _centre, _hz
+from ._shared import LOSSY_TENSION, asymptote_crossing, band_centre, hz
 
 
 def _phase_deg(f, belt=TABLE_1):
     """arg Y_input [deg] at f [Hz], P1 (34)."""
-    return float(np.degrees(np.angle(_belt.input_mobility(_hz(f), belt))))
+    return float(np.degrees(np.angle(_belt.input_mobility(hz(f), belt))))
 
 
 def _regime_bands(belt=TABLE_1):
@@ -32,7 +31,7 @@ _BANDS = _regime_bands()
 
 def _asymptote_ratio(asymptote, f, belt=TABLE_1):
     """|asymptote / Y_input| of P1 (35), (36) or (37) against (34) at f [Hz]."""
-    w = _hz(f)
+    w = hz(f)
     return float(abs(asymptote(w, belt) / _belt.input_mobility(w, belt)))
 
 
@@ -46,7 +45,7 @@ def _asymptote_ratio(asymptote, f, belt=TABLE_1):
          "would have {string_phase:.1f} deg and the whole {phase_lossy_tension:.1f} deg, outside the tolerance; "
          "the chapter shows both.",
 )
-def real_below_100(f=_centre(SPECTRUM[0], 100)):
+def real_below_100(f=band_centre(SPECTRUM[0], 100)):
     return _phase_deg(f)
 
 
@@ -60,7 +59,7 @@ def real_below_100(f=_centre(SPECTRUM[0], 100)):
          "of the -45 deg of (36).",
     cause="physics",
 )
-def equal_parts(f=_centre(100, 2000)):
+def equal_parts(f=band_centre(100, 2000)):
     return _phase_deg(f)
 
 
@@ -70,7 +69,7 @@ def equal_parts(f=_centre(100, 2000)):
     0.0, "deg", Kind.ANGLE, PURELY_REAL,
     how="arg Y_input at {f:.2g kHz}",
 )
-def real_above_2000(f=_centre(2000, SPECTRUM[1])):
+def real_above_2000(f=band_centre(2000, SPECTRUM[1])):
     return _phase_deg(f)
 
 
@@ -84,7 +83,7 @@ def real_above_2000(f=_centre(2000, SPECTRUM[1])):
          "(P1-2.3-tension-dominates-200) the 100 Hz would disagree [[regime-edges]].",
 )
 def tension_below_100():
-    return _asymptote_crossing(_belt.string_mobility, _belt.bending_mobility)
+    return asymptote_crossing(_belt.string_mobility, _belt.bending_mobility)
 
 
 @claim(
@@ -97,7 +96,7 @@ def tension_below_100():
     cause="inconsistent",
 )
 def shear_above_2000():
-    return _asymptote_crossing(_belt.bending_mobility, _belt.shear_mobility)
+    return asymptote_crossing(_belt.bending_mobility, _belt.shear_mobility)
 
 
 @claim(
@@ -107,7 +106,7 @@ def shear_above_2000():
     how="|(35) / (34)| at {f:.0f Hz}, the geometric centre of the model's tension band ({band[0]:.0f Hz} to "
         "the {band[1]:.0f Hz} crossover)",
 )
-def eq35_tension_regime(band=_BANDS["tension"], f=_centre(*_BANDS["tension"])):
+def eq35_tension_regime(band=_BANDS["tension"], f=band_centre(*_BANDS["tension"])):
     return _asymptote_ratio(_belt.string_mobility, f)
 
 
@@ -121,7 +120,7 @@ def eq35_tension_regime(band=_BANDS["tension"], f=_centre(*_BANDS["tension"])):
     note="The modulus agrees; the phase does not ({phase_bending:.0f} deg against (36)'s -45 deg, "
          "P1-3-equal-parts).",
 )
-def eq36_bending_regime(band=_BANDS["bending"], f=_centre(*_BANDS["bending"])):
+def eq36_bending_regime(band=_BANDS["bending"], f=band_centre(*_BANDS["bending"])):
     return _asymptote_ratio(_belt.bending_mobility, f)
 
 
@@ -137,7 +136,7 @@ def eq36_bending_regime(band=_BANDS["bending"], f=_centre(*_BANDS["bending"])):
          "{eq37_limit_below:.1%} below (37) with Table 1's tension). At {f_shear_centre:.2g kHz} (37) is "
          "{eq37_above:.0%} above (34).",
 )
-def eq37_shear_regime(band=_BANDS["shear"], f=_centre(*_BANDS["shear"])):
+def eq37_shear_regime(band=_BANDS["shear"], f=band_centre(*_BANDS["shear"])):
     return _asymptote_ratio(_belt.shear_mobility, f)
 
 
@@ -148,19 +147,19 @@ def eq37_shear_regime(band=_BANDS["shear"], f=_centre(*_BANDS["shear"])):
     how="|Y({x:g} m)| / |Y(0)| at {f:.0f Hz}",
 )
 def transfer_half(f=500.0, x=1.0):
-    return float(abs(_belt.transfer_mobility(_hz(f), TABLE_1, x) / _belt.input_mobility(_hz(f), TABLE_1)))
+    return float(abs(_belt.transfer_mobility(hz(f), TABLE_1, x) / _belt.input_mobility(hz(f), TABLE_1)))
 
 
 # -- the facts the notes quote (FACTS) -----------------------------------------------------------------
 
 @fact
 def _phase_lossy_tension():
-    return _phase_deg(real_below_100.inputs["f"], replace(TABLE_1, tension_loss_factor=0.15))
+    return _phase_deg(real_below_100.inputs["f"], LOSSY_TENSION)
 
 
 @fact
 def _string_phase():
-    return float(-0.5 * np.degrees(np.arctan(0.15)))
+    return float(-0.5 * np.degrees(np.arctan(LOSSY_TENSION.tension_loss_factor)))
 
 
 @fact

@@ -4,12 +4,14 @@ from dataclasses import replace
 
 import numpy as np
 
+from .. import belt as _belt
 from .. import coupled as _coupled
 from .. import sidewall as _sidewall
 from ..analysis import geometric_mean
-from ..parameters import BAR, BELT_WAVE_SPEED, SIDEWALL_FIG7, SIDEWALL_TABLE_1, TABLE_1, plate_bending_stiffness
+from ..parameters import (BAR, BELT_WAVE_SPEED, SIDEWALL_FIG7, SIDEWALL_FIG14, SIDEWALL_TABLE_1, TABLE_1,
+                          plate_bending_stiffness)
 from ._ledger import ABOUT, ORDER_OF, Kind, claim, explanation, fact
-from ._shared import E_S_SECTION_3, _hz, _regime_bs, _table_bs
+from ._shared import E_S_SECTION_3, hz, regime_bending_stiffness, with_table_1_bending
 
 #: The top of the band [Hz] over which the belt's wave speed is set beside the sidewall's (from its ring frequency).
 _BELT_BAND_TOP = 1000.0
@@ -17,20 +19,19 @@ _BELT_BAND_TOP = 1000.0
 
 def _straight(s, f, *, transfer=False):
     """Input (or transfer) stiffness [N/m^2] of the straightened sidewall under P2's belt wave at f [Hz]."""
-    K_in, K_tr = _sidewall.tension_limit_stiffness(_hz(f), s)
+    K_in, K_tr = _sidewall.tension_limit_stiffness(hz(f), s)
     return complex(K_tr if transfer else K_in)
 
 
 def _sidewall_tension_speed():
     """c_T = sqrt(N_y / mu_s) of the P1 Table 1 sidewall at theta_0, P2 after (59) [m/s]."""
-    N_y = _sidewall.sidewall_tension(_sidewall.equilibrium_angle(SIDEWALL_TABLE_1), SIDEWALL_TABLE_1)
-    return float(np.sqrt(N_y / SIDEWALL_TABLE_1.mass_per_area))
+    return _sidewall.tension_wave_speed(SIDEWALL_TABLE_1)
 
 
 def _belt_wave_speed(f_top):
     """Geometric mean of the phase speed of root 1 (m = 0) of the belt on its sidewalls, ring frequency - f_top [m/s].
     """
-    w = _hz(np.geomspace(float(_sidewall.ring_frequency(SIDEWALL_TABLE_1)), f_top, 40))
+    w = hz(np.geomspace(float(_sidewall.ring_frequency(SIDEWALL_TABLE_1)), f_top, 40))
     k = _coupled.wavenumbers(w, TABLE_1, SIDEWALL_TABLE_1)[:, 0]
     return geometric_mean(w / k.real)
 
@@ -57,8 +58,7 @@ def regime_1300(E_s=E_S_SECTION_3, sidewall=SIDEWALL_TABLE_1):
     how="sqrt(N_y / (rho_s t_s)), P1 Table 1 sidewall, t_s = {sidewall.thickness:.0f mm}",
 )
 def tension_speed_50(sidewall=SIDEWALL_TABLE_1):
-    return float(np.sqrt(_sidewall.sidewall_tension(_sidewall.equilibrium_angle(sidewall), sidewall)
-                         / sidewall.mass_per_area))
+    return _sidewall.tension_wave_speed(sidewall)
 
 
 @claim(
@@ -102,7 +102,7 @@ def longitudinal_faster_than_belt(sidewall=SIDEWALL_TABLE_1, f_top=_BELT_BAND_TO
     how="geometric mean over {band[0]:.0f Hz} - {band[1]:.0f kHz} of |K_NT cos^2| / |K_QT sin^2|, k_x = 0 (P2 (58))",
 )
 def longitudinal_order_of_magnitude(band=(500.0, 2000.0)):
-    tension, longitudinal = _sidewall.transfer_contributions(_hz(np.geomspace(*band, 200)), SIDEWALL_TABLE_1)
+    tension, longitudinal = _sidewall.transfer_contributions(hz(np.geomspace(*band, 200)), SIDEWALL_TABLE_1)
     return geometric_mean(np.abs(longitudinal) / np.abs(tension))
 
 
@@ -119,7 +119,7 @@ def longitudinal_order_of_magnitude(band=(500.0, 2000.0)):
     cause="printed",
 )
 def mass_loading(f=2000.0, c_x=BELT_WAVE_SPEED):
-    w = _hz(f)
+    w = hz(f)
     return float(np.real(_sidewall.longitudinal_stiffness(w, SIDEWALL_TABLE_1, kx=w / c_x)[0])
                  / (-w ** 2 * SIDEWALL_TABLE_1.mass_per_area / (w / c_x)))
 
@@ -145,7 +145,7 @@ def input_pressure_independent(pressures=(1 * BAR, 2 * BAR), band=(600.0, 3000.0
         "belt wave 100 m/s",
 )
 def broad_belt_transmits_less(band=(600.0, 3000.0)):
-    narrow, broad = (replace(SIDEWALL_TABLE_1, length=0.08, width=b) for b in (0.1, 0.2))
+    narrow, broad = (replace(SIDEWALL_FIG14, width=b) for b in (0.1, 0.2))
     return geometric_mean([abs(_straight(narrow, f, transfer=True)) / abs(_straight(broad, f, transfer=True))
                            for f in np.geomspace(*band, 40)])
 
@@ -164,17 +164,17 @@ def _regime_preset():
 
 @fact
 def _regime_table():
-    return float(_sidewall.regime_frequency(_table_bs(SIDEWALL_TABLE_1)))
+    return float(_sidewall.regime_frequency(with_table_1_bending(SIDEWALL_TABLE_1)))
 
 
 @fact
 def _Bs_for_1300():
-    return _regime_bs(1300.0)
+    return regime_bending_stiffness(1300.0)
 
 
 @fact
 def _c_L_3e7():
-    return float(np.sqrt(E_S_SECTION_3 / SIDEWALL_TABLE_1.density))
+    return _belt.longitudinal_wave_speed(E_S_SECTION_3, SIDEWALL_TABLE_1.density)
 
 
 # -- the explanation the notes of this chapter and of "coupled" lean on (EXPLANATIONS) ----------------------

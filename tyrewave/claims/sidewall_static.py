@@ -10,12 +10,12 @@ from .. import sidewall as _sidewall
 from ..analysis import geometric_mean
 from ..parameters import B_S_TABLE_1, BAR, SIDEWALL_FIG7, SIDEWALL_TABLE_1
 from ._ledger import ABOUT, ARITHMETIC, Kind, claim, explanation, fact, model_value
-from ._shared import _sidewall_static, _table_bs, _theta0
+from ._shared import static_stiffness, with_table_1_bending, theta0
 
 
 def _exponent(make, values):
     """d ln K / d ln x at the middle of two values of a Sidewall parameter (a centred log difference)."""
-    k = [_sidewall_static(make(v)) for v in values]
+    k = [static_stiffness(make(v)) for v in values]
     return float(np.log(k[1] / k[0]) / np.log(values[1] / values[0]))
 
 
@@ -34,7 +34,7 @@ def _eq25_series_coefficient():
 
 def _eq25_over_series():
     """(25) over its series' leading term at theta_0, P1 Table 1 sidewall [-]."""
-    t = _theta0()
+    t = theta0()
     series = _sidewall.arc_bending_stiffness_small_angle(t, SIDEWALL_TABLE_1, coefficient=_eq25_series_coefficient())
     return float(_sidewall.arc_bending_stiffness(t, SIDEWALL_TABLE_1).real / series.real)
 
@@ -131,7 +131,7 @@ def ring_500():
 )
 def bending_low_pressure(sidewall=SIDEWALL_FIG7):
     return float(_sidewall.arc_bending_stiffness(_sidewall.equilibrium_angle(sidewall), sidewall).real
-                 / _sidewall_static(sidewall))
+                 / static_stiffness(sidewall))
 
 
 @claim(
@@ -222,30 +222,30 @@ def _Bs_table():
 
 @fact
 def _share_table():
-    return float(_sidewall.arc_bending_stiffness(_theta0(SIDEWALL_FIG7), _table_bs(SIDEWALL_FIG7)).real
-                 / _sidewall_static(_table_bs(SIDEWALL_FIG7)))
+    return float(_sidewall.arc_bending_stiffness(theta0(SIDEWALL_FIG7), with_table_1_bending(SIDEWALL_FIG7)).real
+                 / static_stiffness(with_table_1_bending(SIDEWALL_FIG7)))
 
 
 @fact
 def _pressure_exponent_table():
-    return _exponent(lambda p: replace(_table_bs(SIDEWALL_FIG7), pressure=p), (1.9 * BAR, 2.1 * BAR))
+    return _exponent(lambda p: replace(with_table_1_bending(SIDEWALL_FIG7), pressure=p), (1.9 * BAR, 2.1 * BAR))
 
 
 @fact
 def _cube_pressure():
     narrow, wide = replace(SIDEWALL_FIG7, width=0.14), replace(SIDEWALL_FIG7, width=0.16)
-    return float(np.log(_sidewall.tension_stiffness(_theta0(wide), wide).real
-                        / _sidewall.tension_stiffness(_theta0(narrow), narrow).real) / np.log(0.16 / 0.14))
+    return float(np.log(_sidewall.tension_stiffness(theta0(wide), wide).real
+                        / _sidewall.tension_stiffness(theta0(narrow), narrow).real) / np.log(0.16 / 0.14))
 
 
 @fact
 def _cube_table():
-    return _exponent(lambda b: replace(_table_bs(SIDEWALL_FIG7), width=b), (0.14, 0.16))
+    return _exponent(lambda b: replace(with_table_1_bending(SIDEWALL_FIG7), width=b), (0.14, 0.16))
 
 
 @fact
 def _theta_fig8():
-    return float(np.degrees(_theta0(replace(SIDEWALL_FIG7, width=0.15))))
+    return float(np.degrees(theta0(replace(SIDEWALL_FIG7, width=0.15))))
 
 
 @fact
@@ -266,22 +266,22 @@ def _ls_b_table():
 
 @fact
 def _theta_table():
-    return float(np.degrees(_theta0()))
+    return float(np.degrees(theta0()))
 
 
 @fact
 def _theta_b10():
-    return float(np.degrees(_theta0(replace(SIDEWALL_FIG7, width=0.1))))
+    return float(np.degrees(theta0(replace(SIDEWALL_FIG7, width=0.1))))
 
 
 @fact
 def _theta_b20():
-    return float(np.degrees(_theta0(replace(SIDEWALL_FIG7, width=0.2))))
+    return float(np.degrees(theta0(replace(SIDEWALL_FIG7, width=0.2))))
 
 
 @fact
 def _ls_b_45():
-    return brentq(lambda r: _theta0(replace(SIDEWALL_TABLE_1, width=SIDEWALL_TABLE_1.length / r))
+    return brentq(lambda r: theta0(replace(SIDEWALL_TABLE_1, width=SIDEWALL_TABLE_1.length / r))
                   - np.pi / 4, 0.1, 10.0, xtol=1e-12)
 
 

@@ -5,12 +5,14 @@ from functools import lru_cache
 
 import numpy as np
 
+from .. import belt as _belt
 from .. import coupled as _coupled
 from .. import sidewall as _sidewall
 from ..analysis import geometric_mean
-from ..parameters import (BAR, BELT_MODULUS_X, MEASURED_PAD_STIFFNESS, RUBBER_DENSITY, SIDEWALL_TABLE_1, TABLE_1)
+from ..parameters import (BAR, BELT_MODULUS_X, HUB_MASS, MEASURED_PAD_STIFFNESS, PAD_DIAMETER, RUBBER_DENSITY,
+                          SIDEWALL_TABLE_1, TABLE_1)
 from ._ledger import ABOUT, ARITHMETIC, NO_RESONANCE, ORDER_OF, Kind, claim, explanation, fact, model_value
-from ._shared import E_S_SECTION_3, SPEED_OF_SOUND_AIR, _hz, _sidewall_static, _table_bs, _theta0
+from ._shared import E_S_SECTION_3, SPEED_OF_SOUND_AIR, hz, static_stiffness, with_table_1_bending, theta0
 
 
 def _at(pressure):
@@ -26,7 +28,7 @@ _DIPS_GRID = (400.0, 1000.0, 61)
 def _attenuation_dips(sidewall_form="exact", grid=_DIPS_GRID):
     """Frequencies [Hz] of the local minima of |a_3 / a_2| on a grid (P2 Figure 23), 2 bar."""
     f = np.geomspace(*grid)
-    a = np.abs(_coupled.attenuation(_hz(f), TABLE_1, SIDEWALL_TABLE_1, sidewall_form=sidewall_form))
+    a = np.abs(_coupled.attenuation(hz(f), TABLE_1, SIDEWALL_TABLE_1, sidewall_form=sidewall_form))
     return tuple(float(f[j]) for j in range(1, f.size - 1) if a[j] < a[j - 1] and a[j] < a[j + 1])
 
 
@@ -38,7 +40,7 @@ def _dip_offset(sidewall_form):
 
 def _longitudinal_path(modulus, s=SIDEWALL_TABLE_1):
     """The static longitudinal path of the straight sidewall, E_s t_s / l_s cos^2 theta_0 [N/m^2] (P2 Figure 12)."""
-    return float(modulus * s.thickness / s.length * np.cos(_theta0(s)) ** 2)
+    return float(modulus * s.thickness / s.length * np.cos(theta0(s)) ** 2)
 
 
 @claim(
@@ -53,7 +55,7 @@ def _longitudinal_path(modulus, s=SIDEWALL_TABLE_1):
 )
 def pad_resonance_110(band=(30.0, 400.0), sidewall=SIDEWALL_TABLE_1):
     f = np.geomspace(*band, 800)
-    return float(f[np.argmax(np.abs(_coupled.input_accelerance(_hz(f), TABLE_1, sidewall)))])
+    return float(f[np.argmax(np.abs(_coupled.input_accelerance(hz(f), TABLE_1, sidewall)))])
 
 
 @claim(
@@ -68,7 +70,7 @@ def pad_resonance_110(band=(30.0, 400.0), sidewall=SIDEWALL_TABLE_1):
     cause="open",
 )
 def fig12_1_5e6(sidewall=SIDEWALL_TABLE_1):
-    return float(np.real(_sidewall.straight_stiffness(_hz(0.01), sidewall, bending=False)[1]))
+    return float(np.real(_sidewall.straight_stiffness(hz(0.01), sidewall, bending=False)[1]))
 
 
 @claim(
@@ -77,7 +79,7 @@ def fig12_1_5e6(sidewall=SIDEWALL_TABLE_1):
     4.5e5, "N/m", Kind.ABOUT, ARITHMETIC,
     how="{K:.2g} N/m^2 x 2 x {pad:g} m",
 )
-def estimate_4_5e5(K=1.5e6, pad=_coupled.PAD_DIAMETER):
+def estimate_4_5e5(K=1.5e6, pad=PAD_DIAMETER):
     return K * 2 * pad
 
 
@@ -92,7 +94,7 @@ def estimate_4_5e5(K=1.5e6, pad=_coupled.PAD_DIAMETER):
     cause="scope",
 )
 def rigid_body_10hz(f=10.0, sidewall=SIDEWALL_TABLE_1):
-    return float(np.abs(_coupled.attenuation(_hz(f), TABLE_1, sidewall)))
+    return float(np.abs(_coupled.attenuation(hz(f), TABLE_1, sidewall)))
 
 
 @claim(
@@ -119,7 +121,7 @@ def bending_cut_on_110(sidewall=SIDEWALL_TABLE_1):
     cause="physics",
 )
 def belt_ring_400(E_x=BELT_MODULUS_X, rho=RUBBER_DENSITY):
-    return float(np.sqrt(E_x / rho) / (2 * np.pi * TABLE_1.radius))
+    return _belt.longitudinal_wave_speed(E_x, rho) / (2 * np.pi * TABLE_1.radius)
 
 
 @claim(
@@ -130,7 +132,7 @@ def belt_ring_400(E_x=BELT_MODULUS_X, rho=RUBBER_DENSITY):
         "belt (line mobility of Figure 18 per width)",
 )
 def pad_mass_lowers(band=(200.0, 600.0)):
-    w = _hz(np.geomspace(*band, 50))
+    w = hz(np.geomspace(*band, 50))
     return geometric_mean(_coupled.input_accelerance(w, TABLE_1, SIDEWALL_TABLE_1)
                           / _coupled.input_accelerance(w, TABLE_1, SIDEWALL_TABLE_1, pad_mass=0.0))
 
@@ -156,7 +158,7 @@ def local_stiffness(sidewall=SIDEWALL_TABLE_1):
     how="|exp(-i k_1 2 pi R)| at {f:.0f Hz}: what a wave keeps after one circuit of the tyre (at most 10 %)",
 )
 def damped_by_500(f=500.0):
-    return float(np.exp(_coupled.wavenumbers(_hz(f), TABLE_1, SIDEWALL_TABLE_1)[0].imag
+    return float(np.exp(_coupled.wavenumbers(hz(f), TABLE_1, SIDEWALL_TABLE_1)[0].imag
                         * 2 * np.pi * TABLE_1.radius))
 
 
@@ -296,12 +298,13 @@ def cavity_220(R=TABLE_1.radius, f=SPEED_OF_SOUND_AIR / (2 * np.pi * TABLE_1.rad
 
 @fact
 def _f0bar_table():
-    return _coupled.belt_sidewall_resonance(*_coupled.at_pressure(TABLE_1, _table_bs(SIDEWALL_TABLE_1), 0.0))
+    return _coupled.belt_sidewall_resonance(*_coupled.at_pressure(TABLE_1, with_table_1_bending(SIDEWALL_TABLE_1), 0.0))
 
 
 @fact
 def _f3bar_table():
-    return _coupled.belt_sidewall_resonance(*_coupled.at_pressure(TABLE_1, _table_bs(SIDEWALL_TABLE_1), 3.0 * BAR))
+    return _coupled.belt_sidewall_resonance(*_coupled.at_pressure(TABLE_1, with_table_1_bending(SIDEWALL_TABLE_1),
+                                                                  3.0 * BAR))
 
 
 @fact
@@ -311,7 +314,7 @@ def _local_belt():
 
 @fact
 def _wheel_hop_0bar_table():
-    return _coupled.wheel_hop_frequency(replace(_table_bs(SIDEWALL_TABLE_1), pressure=0.0))
+    return _coupled.wheel_hop_frequency(replace(with_table_1_bending(SIDEWALL_TABLE_1), pressure=0.0))
 
 
 @fact
@@ -336,7 +339,7 @@ def _dip_first_paper():
 
 @fact
 def _local_table():
-    return _coupled.local_stiffness(TABLE_1, _table_bs(SIDEWALL_TABLE_1))["sidewalls"]
+    return _coupled.local_stiffness(TABLE_1, with_table_1_bending(SIDEWALL_TABLE_1))["sidewalls"]
 
 
 @fact
@@ -361,7 +364,7 @@ def _local_over_measured():
 
 @fact
 def _wheel_hop_p2():
-    return float(np.sqrt(estimate_4_5e5.paper_value / _coupled.HUB_MASS) / (2 * np.pi))
+    return float(np.sqrt(estimate_4_5e5.paper_value / HUB_MASS) / (2 * np.pi))
 
 
 @fact
@@ -371,7 +374,7 @@ def _cut_on_rise_2_3():
 
 @fact
 def _Ks_0bar():
-    return _sidewall_static(_at(0.0)[1])
+    return static_stiffness(_at(0.0)[1])
 
 
 @fact

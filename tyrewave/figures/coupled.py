@@ -63,8 +63,7 @@ def coupled_sidewall_stiffness(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None):
     above = np.full(f.shape, np.nan)
     above[part] = np.abs(_coupled.sidewall_stiffness(w[part], belt, sidewall, model="above"))
     paper = np.full(f.shape, np.nan)
-    paper[part] = np.abs(_coupled.sidewall_stiffness(w[part], belt, sidewall, model="above",
-                                                     belt_wave_speed=BELT_WAVE_SPEED, bending=False))
+    paper[part] = np.abs(_sidewall.tension_limit_stiffness(w[part], sidewall, belt_wave_speed=BELT_WAVE_SPEED)[0])
     used = np.abs(_coupled.sidewall_stiffness(w, belt, sidewall))
     straightened = _sidewall.above_ring_frequency(w, sidewall)
     curves = (

@@ -3,6 +3,7 @@
 import numpy as np
 
 from .. import measurement as _measurement
+from ..parameters import P1_EXPERIMENT as _SET_UP
 from ..parameters import P1_TEST_TYRE
 from ._spec import DASHED, SOLID, Curve, FigureSpec, register, style
 
@@ -31,9 +32,10 @@ _PARAMETERS = """
         Ignored: the analyser's lines, 0-6.4 kHz, set the frequencies.
     spacing, first, noise, averages, seed, ring, excitation
         The experiment's set-up, as :func:`tyrewave.measurement.virtual_experiment` takes them:
-        transducer spacing [m] (0.15), distance of the first from the pad [m] (0.3), noise floor as a
-        fraction of the signal (0.01), number of averages (40), random seed (0), the tyre closed into a
-        ring (True), and the pad as a "line" or "point" force.
+        transducer spacing [m], distance of the first from the pad [m], noise floor as a fraction of
+        the signal, number of averages, random seed (P1 section 5's, by default:
+        :data:`tyrewave.parameters.P1_EXPERIMENT`), the tyre closed into a ring (True), and the pad
+        as a "line" or "point" force.
 
     Returns
     -------
@@ -43,15 +45,15 @@ _PARAMETERS = """
 
 
 @register("P1-13")
-def p1_fig13(belt=P1_TEST_TYRE, f=None, *, spacing=0.15, first=0.3, noise=0.01, averages=40, seed=0, ring=True,
-             excitation="line"):
+def p1_fig13(belt=P1_TEST_TYRE, f=None, *, spacing=_SET_UP.spacing, first=_SET_UP.first, noise=_SET_UP.noise,
+             averages=_SET_UP.averages, seed=_SET_UP.seed, ring=True, excitation="line"):
     return _virtual_phase("P1-13", "Phase slope from two radial accelerometers (virtual)", "radial", belt,
                           spacing, first, noise, averages, seed, ring, excitation)
 
 
 @register("P1-15")
-def p1_fig15(belt=P1_TEST_TYRE, f=None, *, spacing=0.15, first=0.3, noise=0.01, averages=40, seed=0, ring=True,
-             excitation="line"):
+def p1_fig15(belt=P1_TEST_TYRE, f=None, *, spacing=_SET_UP.spacing, first=_SET_UP.first, noise=_SET_UP.noise,
+             averages=_SET_UP.averages, seed=_SET_UP.seed, ring=True, excitation="line"):
     return _virtual_phase("P1-15", "Phase slope from four longitudinal accelerometers (virtual)", "longitudinal",
                           belt, spacing, first, noise, averages, seed, ring, excitation)
 

@@ -6,7 +6,7 @@ from dataclasses import replace
 import numpy as np
 
 from .. import sidewall as _sidewall
-from ..parameters import BELT_WAVE_SPEED, SIDEWALL_TABLE_1
+from ..parameters import BELT_WAVE_SPEED, SIDEWALL_FIG14, SIDEWALL_TABLE_1
 from ._spec import DASH_DOT, DASHED, DOTTED, SOLID, Curve, FigureSpec, register, spectrum_axis, style, with_styles
 
 __all__ = ["paper_stiffness", "p2_fig11", "p2_fig12", "p2_fig14", "p2_fig15", "sidewall_stiffness_spectrum"]
@@ -56,8 +56,7 @@ def p2_fig11(sidewall=SIDEWALL_TABLE_1, f=None):
     f = spectrum_axis(f, 10.0, 1.0e4, 400)
     w = 2 * np.pi * f
     k = _sidewall.out_of_plane_wavenumbers(w, replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0))
-    t0 = _sidewall.equilibrium_angle(sidewall)
-    kt = w * np.sqrt(sidewall.mass_per_area / _sidewall.sidewall_tension(t0, sidewall))
+    kt = w / _sidewall.tension_wave_speed(sidewall)
     kb = (w**2 * sidewall.mass_per_area / sidewall.bending_stiffness) ** 0.25
     curves = (
         Curve("k_1, travelling (real)", "rad/m", np.abs(k[:, 0].real), style(SOLID)),
@@ -102,7 +101,7 @@ def p2_fig12(sidewall=SIDEWALL_TABLE_1, f=None, *, kx=0.0):
 
 
 def _fig14_sidewall(sidewall):
-    return replace(SIDEWALL_TABLE_1, length=0.08) if sidewall is None else sidewall
+    return SIDEWALL_FIG14 if sidewall is None else sidewall
 
 
 @register("P2-14")
