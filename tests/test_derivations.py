@@ -11,6 +11,7 @@ from scipy.integrate import quad
 from tyrewave import TABLE_1, belt, derivations, sidewall as sw
 from tyrewave.parameters import SIDEWALL_FIG7, SIDEWALL_TABLE_1
 from tyrewave.conventions import complex_modulus
+from tyrewave.foundation import cross_moduli
 
 
 def test_equation_8_follows_from_equations_1_to_7():
@@ -300,3 +301,107 @@ def test_strip_dispersion_roots_and_limits_41_to_43():
     assert lim["42a"][1] == 1 and lim["42b"][1] == 1  # bending dominates
     assert lim["43a"] == (1, 1) and lim["43b corrected"] == (1, 1)
     assert lim["43b printed"] == (0, 0)  # P2-eq43b-limits: the printed (43b) has neither limit
+
+
+# -- P1 section 4: the orthotropic Mindlin plate strip ------------------------------------------
+
+
+@pytest.mark.parametrize("twist", [False, True])
+def test_plate_mode_shapes_separate_the_equations_of_motion(twist):
+    """P1 (42) with psi_x of w's shape and psi_y of w_y's: every equation is its shape times a constant."""
+    assert all(sp.simplify(r) == 0 for r in derivations.plate_mode_system(twist)["residual"])
+
+
+def test_plate_equations_without_y_are_p1_timoshenko_belt():
+    """w, psi_x independent of y and psi_y = 0: the plate's first two equations are P1 (3)-(7)."""
+    p = derivations.plate_symbols()
+    A = derivations.plate_mode_system()["matrix"].subs(p["ky"], 0)
+    vertical, rotational, W, Bt = derivations._harmonic_system(True)
+    assert sp.simplify(A[0, 0] - vertical.coeff(W)) == 0 and sp.simplify(A[0, 1] - vertical.coeff(Bt)) == 0
+    assert sp.simplify(A[1, 0] - rotational.coeff(W)) == 0 and sp.simplify(A[1, 1] - rotational.coeff(Bt)) == 0
+    assert A[0, 2] == A[1, 2] == 0
+
+
+@pytest.mark.parametrize("parity", ["even", "odd"])
+def test_plate_mode_shapes_are_exact_between_guided_edges(parity):
+    """At y = +-b/2: no slope, no psi_y, no edge force, no twisting moment; the edge moves and a moment holds psi_y."""
+    edges = derivations.plate_mode_edges()[parity]
+    for side in ("", " at -b/2"):
+        for zero in ("w_y", "psi_y", "edge_force", "twisting_moment"):
+            assert edges[zero + side] == 0, zero + side
+        assert sp.simplify(edges["w" + side] ** 2 - derivations.plate_symbols()["W"] ** 2) == 0
+        assert edges["moment" + side] != 0
+
+
+def test_eliminating_psi_y_gives_the_foundation_of_issue_13():
+    red = derivations.plate_reduction()
+    assert sp.simplify(red["K_y"] - red["K_y_issue"]) == 0
+    # the reduced relation is the one-dimensional belt's (the package's eliminated form) on K + K_y
+    assert sp.simplify(red["relation"] - red["belt_relation"]) == 0
+
+
+def test_plate_foundation_without_cross_shear_or_y_rotary_inertia_is_p1_cross_stiffness():
+    """S_y -> inf and rho I_y -> 0 give B_y k_y^4 + N_y k_y^2, the eliminated form's K_m in that limit."""
+    p = derivations.plate_symbols()
+    K_y = derivations.plate_reduction()["K_y"]
+    stiff = sp.limit(K_y.subs(p["rhoIy"], 0), p["Sy"], sp.oo)
+    assert sp.simplify(stiff - (p["By"] * p["ky"] ** 4 + p["Ny"] * p["ky"] ** 2)) == 0
+
+
+def test_plate_mode_zero_is_p1_belt_equation_17():
+    """k_y = 0 (m = 0): the plate's reduced relation is P1 (17) with its sign corrected, exactly; on a sidewall
+    foundation it is the derived form of errata P1-eq10-foundation, not the printed (10)."""
+    p = derivations.plate_symbols()
+    rel = derivations.plate_reduction()["relation"].subs(p["ky"], 0)
+    from_16, _ = derivations.equation_17()
+    assert sp.simplify((rel - from_16).subs(p["K"], 0)) == 0
+    assert sp.simplify(rel - derivations.foundation_terms()["derived"]) == 0
+
+
+def test_plate_determinant_is_the_reduced_relation_times_the_psi_y_factor():
+    p = derivations.plate_symbols()
+    red = derivations.plate_reduction()
+    factor = -p["B"] * p["S"] * (p["Sy"] + p["By"] * p["ky"] ** 2 - p["rhoIy"] * p["omega"] ** 2)
+    assert sp.simplify(red["factor"] - factor) == 0
+    assert sp.simplify(red["determinant"] - factor * red["relation"]) == 0
+    # the pole of K_y is the zero of that factor
+    assert sp.simplify(factor.subs(p["omega"] ** 2, red["pole"])) == 0
+
+
+@pytest.mark.parametrize("twist", [False, True])
+def test_plate_k0_determinant_factors_into_x_rotation_and_w_psi_y(twist):
+    p = derivations.plate_symbols()
+    c = derivations.plate_cut_ons(twist)
+    D = p["Dxy"] if twist else 0
+    x_rot = p["rhoI"] * p["omega"] ** 2 - p["S"] - D * p["ky"] ** 2
+    assert sp.simplify(c["determinant"] - x_rot * c["w_psi_y"]) == 0
+    assert sp.simplify(c["x_rotation"] - (p["S"] + D * p["ky"] ** 2) / p["rhoI"]) == 0
+    for root in c["quadratic"]:
+        assert sp.simplify(c["w_psi_y"].subs(p["omega"], sp.sqrt(root))) == 0
+
+
+def test_twist_cubic_is_the_plate_at_zero_twist():
+    p = derivations.plate_symbols()
+    tw = derivations.plate_twist_dispersion()
+    c3, c2, c1, c0 = tw["coefficients"]
+    assert sp.simplify(c3 + p["B"] * p["Dxy"] * (p["S"] + p["N"])) == 0
+    at_zero = tw["determinant"].subs(p["Dxy"], 0).subs(tw["q"], p["k"] ** 2)
+    assert sp.simplify(at_zero - derivations.plate_reduction()["determinant"]) == 0
+
+
+def test_package_plate_coefficients_are_the_derived_relation():
+    """belt.dispersion_coefficients(form="plate") against the sympy relation, at lossy values (complex moduli)."""
+    p = derivations.plate_symbols()
+    b = replace(TABLE_1, tension_loss_factor=0.05)
+    m, ks, w = 4, 3e4, 2 * np.pi * np.array([150.0, 900.0, 2300.0, 6000.0])
+    B, s, N = (complex(v) for v in belt._moduli(b))
+    By, sy, Ny = (complex(v) for v in cross_moduli(b))
+    rel = sp.Poly(derivations.plate_reduction()["relation"], p["k"])
+    values = {p["B"]: B, p["S"]: 1 / s, p["N"]: N, p["mu"]: b.mass_per_area, p["rhoI"]: b.rotary_inertia,
+              p["By"]: By, p["Sy"]: 1 / sy, p["Ny"]: Ny, p["rhoIy"]: b.rotary_inertia_y,
+              p["ky"]: m * np.pi / b.width, p["K"]: 4 * ks / b.width}
+    coefficients = [sp.lambdify(p["omega"], rel.coeff_monomial(p["k"] ** n).subs(values), "numpy")(w)
+                    for n in (4, 2, 0)]
+    a, bb, c = belt.dispersion_coefficients(w, b, m=m, sidewall_stiffness=ks, form="plate")
+    for got, want in zip((a, bb, c), coefficients, strict=True):
+        assert_allclose(got, np.broadcast_to(want, w.shape), rtol=1e-10)

@@ -8,6 +8,7 @@ is implemented and where it differs from what is printed. Time convention
 from functools import lru_cache
 
 import sympy as sp
+from sympy.calculus.euler import euler_equations
 
 __all__ = [
     "symbols",
@@ -32,6 +33,14 @@ __all__ = [
     "line_strip",
     "pinned_strip",
     "strip_dispersion",
+    "plate_symbols",
+    "plate_energy",
+    "plate_equations",
+    "plate_mode_system",
+    "plate_mode_edges",
+    "plate_reduction",
+    "plate_cut_ons",
+    "plate_twist_dispersion",
 ]
 
 
@@ -679,3 +688,292 @@ def strip_dispersion():
     limits = {name: tuple(sp.limit(on_r(a / e), r, lim) for lim in (0, sp.oo)) for name, (a, e) in approx.items()}
     return {"equation_39": eq39, "roots": (k1s, k2s), "sum": sp.simplify(k1s + k2s),
             "product": sp.simplify(k1s * k2s), "limits": limits, "symbols": {"k": k, "chi": chi, "kb": kb}}
+
+
+# ------------------------------------------------------- P1 section 4: the belt as an orthotropic Mindlin plate
+@lru_cache(maxsize=None)
+def plate_symbols():
+    """The symbols of the orthotropic Mindlin plate strip: the x-direction ones of :func:`symbols`, and the y ones.
+
+    Returns
+    -------
+    dict of str to sympy.Symbol
+        ``"B"``, ``"S"``, ``"N"``, ``"rhoI"``, ``"mu"``, ``"omega"``, ``"k"``, ``"K"`` as in :func:`symbols`
+        (B_x, S_x, N_x, rho I_x, mu_x, omega, the axial wavenumber k and the sidewalls' modal stiffness per
+        area K); ``"By"``, ``"Sy"``, ``"Ny"``, ``"rhoIy"`` (B_y [N m], S_y [N/m], N_y [N/m], rho I_y [kg]),
+        ``"ky"`` (the cross-belt wavenumber k_y = m pi / b [rad/m]), ``"Dxy"`` (the twist stiffness D_xy
+        [N m], not in the papers), ``"m"`` (the mode order, an integer), ``"x"``, ``"y"``, ``"t"``
+        (coordinates and time) and ``"W"``, ``"Px"``, ``"Py"`` (the amplitudes of w, psi_x, psi_y).
+    """
+    s = symbols()
+    By, Sy, Ny, rhoIy, Dxy = sp.symbols("B_y S_y N_y rhoI_y D_xy", positive=True)
+    return {
+        **{n: s[n] for n in ("B", "S", "N", "rhoI", "mu", "omega", "k", "K", "b")},
+        "By": By, "Sy": Sy, "Ny": Ny, "rhoIy": rhoIy, "Dxy": Dxy,
+        "ky": sp.Symbol("k_y", positive=True), "m": sp.Symbol("m", integer=True, nonnegative=True),
+        "x": s["x"], "y": sp.Symbol("y", real=True), "t": sp.Symbol("t", real=True),
+        "W": sp.Symbol("W"), "Px": sp.Symbol("P_x"), "Py": sp.Symbol("P_y"),
+    }
+
+
+def _plate_fields():
+    p = plate_symbols()
+    return tuple(sp.Function(n)(p["x"], p["y"], p["t"]) for n in ("w", "psi_x", "psi_y"))
+
+
+def plate_energy(twist=False):
+    r"""Energy densities of the orthotropic Mindlin plate under tension, per unit area of belt.
+
+    The fields are the displacement w and the bending rotations psi_x, psi_y (P1's beta_x, with
+    ``dw/dx = alpha_x + beta_x``, P1 (5); the shear angles are ``w_x - psi_x`` and ``w_y - psi_y``):
+
+    .. math::
+
+        U = \tfrac12\left[B_x\psi_{x,x}^2 + B_y\psi_{y,y}^2 + S_x(w_{,x} - \psi_x)^2 + S_y(w_{,y} - \psi_y)^2
+        + D_{xy}(\psi_{x,y} + \psi_{y,x})^2\right], \quad
+        V = \tfrac12\left(N_xw_{,x}^2 + N_yw_{,y}^2\right), \quad
+        T = \tfrac12\left(\mu\dot w^2 + \rho I_x\dot\psi_x^2 + \rho I_y\dot\psi_y^2\right)
+
+    No Poisson coupling (P1 (38) neglects its cross-modulus B_xy); the twist term (``twist=True``, not in the
+    papers) is the Mindlin form of that cross-modulus: in the Kirchhoff limit it gives P1 (38)'s
+    ``2 B_xy d^4 w / dx^2 dy^2`` with ``B_xy = 2 D_xy``.
+
+    Parameters
+    ----------
+    twist : bool, optional
+        Keep the twist term ``D_xy``; False (P1's plate) by default.
+
+    Returns
+    -------
+    dict of sympy.Expr
+        ``"strain"`` U, ``"tension"`` V (the tension's potential) and ``"kinetic"`` T [J/m^2], and
+        ``"lagrangian"`` ``T - U - V``, in the fields w, psi_x, psi_y of (x, y, t).
+    """
+    p = plate_symbols()
+    w, px, py = _plate_fields()
+    x, y, t = p["x"], p["y"], p["t"]
+    D = p["Dxy"] if twist else 0
+    U = (p["B"] * sp.diff(px, x) ** 2 + p["By"] * sp.diff(py, y) ** 2 + p["S"] * (sp.diff(w, x) - px) ** 2
+         + p["Sy"] * (sp.diff(w, y) - py) ** 2 + D * (sp.diff(px, y) + sp.diff(py, x)) ** 2) / 2
+    V = (p["N"] * sp.diff(w, x) ** 2 + p["Ny"] * sp.diff(w, y) ** 2) / 2
+    T = (p["mu"] * sp.diff(w, t) ** 2 + p["rhoI"] * sp.diff(px, t) ** 2 + p["rhoIy"] * sp.diff(py, t) ** 2) / 2
+    return {"strain": U, "tension": V, "kinetic": T, "lagrangian": T - U - V}
+
+
+@lru_cache(maxsize=None)
+def plate_equations(twist=False):
+    """The plate's three equations of motion, the Euler-Lagrange equations of :func:`plate_energy`.
+
+    Parameters
+    ----------
+    twist : bool, optional
+        With the twist stiffness D_xy; False by default.
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        The left-hand sides (each ``= 0``) of the equations for w (vertical balance, P1 (3) in two
+        directions), psi_x and psi_y (the rotational balances, P1 (4) in x and its twin in y), in the fields
+        of (x, y, t), without external load.
+    """
+    p = plate_symbols()
+    eqs = euler_equations(plate_energy(twist)["lagrangian"], list(_plate_fields()), [p["x"], p["y"], p["t"]])
+    return tuple(sp.expand(e.lhs) for e in eqs)
+
+
+def _mode_shapes(p, shape_w):
+    """P1 (42) for w, with psi_x of w's shape and psi_y of its y-derivative's, as exp(i(omega t - k x)) waves."""
+    w, px, py = _plate_fields()
+    y, ky = p["y"], p["ky"]
+    wave = sp.exp(sp.I * (p["omega"] * p["t"] - p["k"] * p["x"]))
+    cross = shape_w(ky * y)
+    across = sp.diff(cross, y) / ky  # sin for a cosine w, -cos for a sine w
+    return {w: p["W"] * cross * wave, px: p["Px"] * cross * wave, py: p["Py"] * across * wave}, (cross, across, wave)
+
+
+@lru_cache(maxsize=None)
+def plate_mode_system(twist=False):
+    r"""The plate's equations for P1's cross-belt mode shapes: the 3x3 system in (k, omega).
+
+    With ``w = W cos(k_y y) e^{i(omega t - k x)}`` (P1 (42), even m), ``psi_x = P_x cos(k_y y) e^{...}`` and
+    ``psi_y = P_y sin(k_y y) e^{...}`` (the shape of ``w_y``), each equation of :func:`plate_equations` is its
+    mode shape times a constant: the y-dependence separates exactly, with or without twist. The sidewalls
+    enter as the modal stiffness per area K on the vertical balance (P1 (45)-(46), corrected: errata
+    P1-eq44-sidewall-sign).
+
+    Parameters
+    ----------
+    twist : bool, optional
+        With the twist stiffness D_xy; False by default.
+
+    Returns
+    -------
+    dict
+        ``"matrix"``: the 3x3 sympy.Matrix ``A`` with ``A (W, P_x, P_y)^T = 0``; ``"residual"``: the three
+        equations with the shapes substituted minus ``A`` times the amplitudes and the shapes (each 0: the
+        shapes separate); ``"determinant"``: ``det A``, a polynomial in k^2.
+    """
+    p = plate_symbols()
+    subs, (cross, across, wave) = _mode_shapes(p, sp.cos)
+    amps = (p["W"], p["Px"], p["Py"])
+    rows, residual = [], []
+    load = (-p["K"] * subs[_plate_fields()[0]], 0, 0)  # the sidewalls' restoring pressure -K w, vertical only
+    for eq, f, shape in zip(plate_equations(twist), load, (cross, cross, across), strict=True):
+        e = sp.expand(eq.subs(subs).doit() + f)
+        row = [sp.simplify(sp.expand(e / (shape * wave)).coeff(a)) for a in amps]
+        rows.append(row)
+        residual.append(sp.simplify(e - sum(r * a for r, a in zip(row, amps, strict=True)) * shape * wave))
+    A = sp.Matrix(rows)
+    return {"matrix": A, "residual": tuple(residual), "determinant": sp.expand(A.det())}
+
+
+def plate_mode_edges():
+    """Where P1's mode shapes are exact: the edge quantities of the plate at y = +-b/2.
+
+    For k_y = m pi / b, even m (w a cosine) and odd m (a sine), the shapes of :func:`plate_mode_system`
+    give at both edges: slope ``w_y = 0``, rotation ``psi_y = 0``, vertical edge force
+    ``Q_y + N_y w_y = S_y (w_y - psi_y) + N_y w_y = 0`` and twisting moment
+    ``M_xy = D_xy (psi_x,y + psi_y,x) = 0``, while w and the bending moment ``M_y = B_y psi_y,y`` are not 0.
+    The edge conditions under which the shapes solve the plate exactly are therefore guided (sliding-clamped)
+    edges: free to move, with no vertical force, and held against the rotation psi_y (the natural conditions
+    of the plate: psi_y = 0 is imposed, the force and the twisting moment vanish by themselves). These are
+    symmetry planes: the strip is one cell of a wider periodic plate. A sidewall spring puts the force
+    K_s w on the edge, which these shapes cannot carry; P1 (46) projects it onto them (a one-term Galerkin
+    approximation).
+
+    Returns
+    -------
+    dict of str to dict of sympy.Expr
+        ``"even"``, ``"odd"``: each ``{"w_y", "psi_y", "edge_force", "twisting_moment", "w", "moment"}`` at
+        y = b/2 (and y = -b/2 under ``"... at -b/2"`` keys), per unit amplitude and wave factor, with
+        ``k_y = m pi / b``, ``m = 2n`` or ``2n + 1``.
+    """
+    p = plate_symbols()
+    n = sp.Symbol("n", integer=True, nonnegative=True)
+    w_, px_, py_ = _plate_fields()
+    y, b = p["y"], p["b"]
+    out = {}
+    for name, shape, m in (("even", sp.cos, 2 * n), ("odd", sp.sin, 2 * n + 1)):
+        subs, (_, _, wave) = _mode_shapes(p, shape)
+        ky_m = m * sp.pi / b
+        w, px, py = (subs[f].subs(p["ky"], ky_m) / wave for f in (w_, px_, py_))
+        # x-derivatives of the wave factor: d/dx -> -i k
+        qty = {
+            "w_y": sp.diff(w, y), "psi_y": py,
+            "edge_force": p["Sy"] * (sp.diff(w, y) - py) + p["Ny"] * sp.diff(w, y),
+            "twisting_moment": p["Dxy"] * (sp.diff(px, y) - sp.I * p["k"] * py),
+            "w": w, "moment": p["By"] * sp.diff(py, y),
+        }
+        edge = {}
+        for key, e in qty.items():
+            edge[key] = sp.simplify(e.subs(y, b / 2))
+            edge[f"{key} at -b/2"] = sp.simplify(e.subs(y, -b / 2))
+        out[name] = edge
+    return out
+
+
+@lru_cache(maxsize=None)
+def plate_reduction():
+    r"""Eliminate psi_y from the 3x3 system (no twist): a Timoshenko belt in x on the foundation K_y(omega).
+
+    The psi_y row of :func:`plate_mode_system` holds no k (without twist psi_y has no x-derivative), so
+    ``P_y = -S_y k_y W / (S_y + B_y k_y^2 - rho I_y omega^2)`` and the vertical balance becomes P1 (3)-(7)
+    with the foundation (9) of stiffness per area ``K + K_y``:
+
+    .. math::
+
+        K_y(\omega) = \frac{k_y^2 S_y (B_y k_y^2 - \rho I_y\omega^2)}{S_y + B_y k_y^2 - \rho I_y\omega^2}
+        + N_y k_y^2
+
+    Its pole lies at ``rho I_y omega^2 = S_y + B_y k_y^2``. The reduced dispersion relation is the
+    one-dimensional belt's on a foundation (:func:`foundation_terms`, the package's ``form="eliminated"``)
+    with ``K -> K + K_y``; the determinant of the 3x3 is it times
+    ``-B_x S_x (S_y + B_y k_y^2 - rho I_y omega^2)``.
+
+    Returns
+    -------
+    dict of sympy.Expr
+        ``"P_y"``: P_y / W; ``"K_y"``: the foundation derived; ``"K_y_issue"``: the form of issue 13 (equal
+        to it); ``"reduced"``: the 2x2 matrix in (W, P_x); ``"relation"``: its determinant normalised to the
+        k^4 coefficient ``1 + N_x / S_x``; ``"belt_relation"``: ``foundation_terms()["derived"]`` with
+        ``K -> K + K_y``; ``"determinant"``: det of the 3x3; ``"factor"``: the determinant over
+        ``"relation"``, simplified; ``"pole"``: omega^2 at the pole of K_y.
+    """
+    p = plate_symbols()
+    A = plate_mode_system()["matrix"]
+    W, Py, k = p["W"], p["Py"], p["k"]
+    Sy, By, Ny, rIy, ky, w = p["Sy"], p["By"], p["Ny"], p["rhoIy"], p["ky"], p["omega"]
+    assert not A[2, :].has(k)  # psi_y is local in x without twist
+    Py_W = sp.simplify(sp.solve(A[2, 0] * W + A[2, 2] * Py, Py)[0] / W)
+    reduced = sp.Matrix([[A[0, 0] + A[0, 2] * Py_W, A[0, 1]], [A[1, 0], A[1, 1]]])
+    # the vertical balance's foundation: minus the k-free part of (1,1) beyond the belt's own -mu omega^2 + K
+    free = sp.simplify(reduced[0, 0].subs(k, 0))
+    K_y = sp.simplify(-(free - p["mu"] * w**2 + p["K"]))
+    K_y_issue = ky**2 * Sy * (By * ky**2 - rIy * w**2) / (Sy + By * ky**2 - rIy * w**2) + Ny * ky**2
+    det2 = sp.expand(sp.simplify(reduced.det()))
+    lead = sp.Poly(sp.numer(sp.together(det2)), k).coeff_monomial(k**4) / sp.denom(sp.together(det2))
+    relation = sp.simplify(det2 * (1 + p["N"] / p["S"]) / lead)
+    belt_relation = foundation_terms()["derived"].subs(p["K"], p["K"] + K_y)
+    det3 = plate_mode_system()["determinant"]
+    return {
+        "P_y": Py_W, "K_y": K_y, "K_y_issue": K_y_issue, "reduced": reduced, "relation": relation,
+        "belt_relation": belt_relation, "determinant": det3, "factor": sp.factor(sp.simplify(det3 / relation)),
+        "pole": (Sy + By * ky**2) / rIy,
+    }
+
+
+def plate_cut_ons(twist=False):
+    r"""The k = 0 frequencies of the plate's mode: the 3x3 determinant at k = 0, factored.
+
+    At k = 0 the psi_x row decouples (its coupling to w and psi_y carries k), which leaves
+
+    .. math::
+
+        \det A(0) = (\rho I_x\omega^2 - S_x - D_{xy}k_y^2)\,\left[(\mu\omega^2 - K - (S_y + N_y)k_y^2)
+        (\rho I_y\omega^2 - S_y - B_yk_y^2) - S_y^2k_y^2\right]
+
+    the x-rotation ``omega^2 = (S_x + D_xy k_y^2) / rho I_x`` (``sqrt(S_x / rho I_x)`` without twist, P1
+    (17)'s rotational cut-on for every m) and a quadratic in omega^2 for w and psi_y: the flexural cut-on
+    (its smaller root) and the y-rotation (its larger, above the pole of K_y). For m = 0 (k_y = 0) psi_y
+    vanishes identically (``sin 0``), so only ``mu omega^2 = K`` and the x-rotation remain.
+
+    Parameters
+    ----------
+    twist : bool, optional
+        With the twist stiffness D_xy; False by default.
+
+    Returns
+    -------
+    dict of sympy.Expr
+        ``"determinant"``: det A at k = 0; ``"x_rotation"``: omega^2 of the x-rotation; ``"w_psi_y"``: the
+        2x2 determinant of w and psi_y at k = 0; ``"quadratic"``: its roots in omega^2 (two).
+    """
+    p = plate_symbols()
+    A = plate_mode_system(twist)["matrix"].subs(p["k"], 0)
+    w = p["omega"]
+    block = sp.expand(A.extract([0, 2], [0, 2]).det())
+    W2 = sp.Symbol("Omega")
+    roots = sp.solve(block.subs(w**2, W2).subs(w, sp.sqrt(W2)), W2)
+    return {"determinant": sp.expand(A.det()), "x_rotation": sp.solve(A[1, 1], w**2)[0] if A[1, 1].has(w) else None,
+            "w_psi_y": block, "quadratic": roots}
+
+
+def plate_twist_dispersion():
+    """The plate's dispersion relation with twist stiffness: det of the 3x3 as a cubic in q = k^2.
+
+    With D_xy > 0 psi_y carries the terms ``-D_xy k^2 psi_y`` and ``i D_xy k k_y psi_x``, so it takes part in
+    the x-waves: the determinant is a cubic in k^2 (three root pairs); at D_xy = 0 its q^3 coefficient
+    vanishes and it is :func:`plate_reduction`'s determinant.
+
+    Returns
+    -------
+    dict
+        ``"q"``: the symbol q = k^2; ``"coefficients"``: ``(c3, c2, c1, c0)`` of ``c3 q^3 + c2 q^2 + c1 q + c0``
+        (sympy.Expr); ``"determinant"``: the determinant as a polynomial in q.
+    """
+    p = plate_symbols()
+    q = sp.Symbol("q")
+    det = plate_mode_system(True)["determinant"]
+    poly = sp.Poly(sp.expand(det.subs(p["k"], sp.sqrt(q))), q)  # even in k: a polynomial in q
+    c = [poly.coeff_monomial(q**n) for n in (3, 2, 1, 0)]
+    return {"q": q, "coefficients": tuple(c), "determinant": poly.as_expr()}
