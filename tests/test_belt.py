@@ -298,6 +298,50 @@ def test_any_damped_belt_decays_and_absorbs_power(b, ks, f):
     assert np.all(np.abs(res) <= 1e-9 * scale)
 
 
+plates = st.builds(
+    replace,
+    belts,
+    bending_stiffness_y=st.floats(0.5, 50),
+    shear_stiffness_y=st.floats(3e4, 1e7),
+    tension_y=st.floats(0, 5e4),
+    rotary_inertia_y=st.floats(1e-5, 1e-2),
+)
+
+
+@settings(max_examples=150, deadline=None)
+@given(b=plates, m=st.integers(0, 8), ks=st.floats(0, 3e6), f=st.floats(1, 2e4))
+def test_any_damped_plate_strip_decays_and_absorbs_power(b, m, ks, f):
+    """form="plate" over physical ranges: Im k <= 0, Re Y >= 0 at the input, the roots solve their relation."""
+    w = 2 * np.pi * np.array([f, 1.1 * f])
+    k = belt.wavenumbers(w, b, m=m, sidewall_stiffness=ks, form="plate")
+    assert np.all(k.imag <= 0)
+    assert np.all(belt.input_mobility(w, b, m=m, sidewall_stiffness=ks, form="plate").real >= 0)
+    a, bb, c = belt.dispersion_coefficients(w, b, m=m, sidewall_stiffness=ks, form="plate")
+    res = a[:, None] * k**4 + bb[:, None] * k**2 + c[:, None]
+    scale = np.abs(a[:, None] * k**4) + np.abs(bb[:, None] * k**2) + np.abs(c[:, None])
+    assert np.all(np.abs(res) <= 1e-9 * scale)
+
+
+@pytest.mark.parametrize("omega", [300.0, np.linspace(10, 1e4, 7), np.ones((2, 3)) * 900.0])
+def test_plate_form_preserves_the_shape(omega):
+    assert np.shape(belt.wavenumbers(omega, TABLE_1, m=2, form="plate")) == np.shape(omega) + (2,)
+    assert np.shape(belt.input_mobility(omega, TABLE_1, m=2, form="plate")) == np.shape(omega)
+    assert np.shape(belt.transfer_mobility(omega, TABLE_1, 0.5, m=2, form="plate")) == np.shape(omega)
+
+
+def test_plate_form_takes_a_frequency_dependent_sidewall():
+    w = np.linspace(100, 5e4, 40)
+    ks = 1e5 + 2e4j + 0.3 * w
+    k = belt.wavenumbers(w, TABLE_1, m=2, sidewall_stiffness=ks, form="plate")
+    one = [belt.wavenumbers(wi, TABLE_1, m=2, sidewall_stiffness=ki, form="plate")
+           for wi, ki in zip(w, ks, strict=True)]
+    assert_allclose(k, np.array(one), rtol=1e-12)
+
+
+def test_plate_static_mobility_is_zero_on_its_cross_belt_foundation():
+    assert belt.input_mobility(0.0, TABLE_1, m=2, form="plate") == 0
+
+
 # -- bad input -----------------------------------------------------------------------------------
 
 

@@ -4,9 +4,12 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+import sympy as sp
 from numpy.testing import assert_allclose
 
-from tyrewave import TABLE_1, belt, crossbelt
+from tyrewave import TABLE_1, belt, crossbelt, derivations
+from tyrewave.conventions import complex_modulus
+from tyrewave.foundation import belt_moduli, cross_moduli
 
 OMEGA = 2 * np.pi * np.geomspace(10, 1e4, 300)
 LOSSLESS = replace(TABLE_1, bending_loss_factor=0.0, shear_loss_factor=0.0, tension_loss_factor=0.0)
@@ -192,8 +195,8 @@ def test_the_old_name_exact_warns_and_means_eliminated():
     with pytest.warns(DeprecationWarning, match="eliminated"):
         old = crossbelt.modal_mobility(OMEGA, TABLE_1, m=2, sidewall_stiffness=5e4, form="exact")
     assert_allclose(old, crossbelt.modal_mobility(OMEGA, TABLE_1, m=2, sidewall_stiffness=5e4))
-    with pytest.raises(ValueError, match="eliminated"):
-        belt.wavenumbers(OMEGA, TABLE_1, form="plate")
+    with pytest.raises(ValueError, match="eliminated"):  # an unknown form ("plate" is the exact strip now)
+        belt.wavenumbers(OMEGA, TABLE_1, form="membrane")
 
 
 def test_a_high_mode_cuts_on_above_the_rotational_wave():
@@ -245,3 +248,241 @@ def test_the_foundation_is_re_exported_by_crossbelt():
 
     for name in ("cross_wavenumber", "modal_stiffness", "sidewall_modal_stiffness"):
         assert getattr(crossbelt, name) is getattr(foundation, name)
+
+
+# -- the exact plate strip, form="plate" ---------------------------------------------------------
+
+
+def _plate_matrix(belt_, m, ks=0.0, twist=0.0):
+    """The plate's 3x3 system A(k, omega) of tyrewave.derivations (sympy, lambdified), with complex moduli."""
+    p = derivations.plate_symbols()
+    B, s, N = (complex(v) for v in belt_moduli(belt_))
+    By, sy, Ny = (complex(v) for v in cross_moduli(belt_))
+    values = {p["B"]: B, p["S"]: 1 / s, p["N"]: N, p["mu"]: belt_.mass_per_area, p["rhoI"]: belt_.rotary_inertia,
+              p["By"]: By, p["Sy"]: 1 / sy, p["Ny"]: Ny, p["rhoIy"]: belt_.rotary_inertia_y,
+              p["ky"]: m * np.pi / belt_.width, p["K"]: (2.0 if m == 0 else 4.0) * ks / belt_.width,
+              p["Dxy"]: twist * (1 + 1j * belt_.bending_loss_factor)}
+    A = derivations.plate_mode_system(True)["matrix"].subs(values)
+    f = sp.lambdify((p["k"], p["omega"]), A, "numpy")
+
+    def matrix(k, omega):
+        return np.array(f(complex(k), float(omega)), dtype=complex)
+
+    return matrix
+
+
+def _relative_det(A):
+    """|det A| over the product of its rows' norms: 0 for a singular matrix, 1 for orthogonal rows."""
+    return abs(np.linalg.det(A)) / np.prod(np.linalg.norm(A, axis=1))
+
+
+@pytest.mark.parametrize("ks", [0.0, 1e5])
+def test_plate_form_of_mode_zero_is_the_one_dimensional_belt(ks):
+    assert_allclose(belt.wavenumbers(OMEGA, TABLE_1, m=0, sidewall_stiffness=ks, form="plate"),
+                    belt.wavenumbers(OMEGA, TABLE_1, m=0, sidewall_stiffness=ks), rtol=1e-12)
+    assert_allclose(crossbelt.modal_mobility(OMEGA, TABLE_1, m=0, sidewall_stiffness=ks, form="plate"),
+                    belt.input_mobility(OMEGA, TABLE_1, sidewall_stiffness=ks), rtol=1e-12)
+
+
+@pytest.mark.parametrize("m", [1, 2, 4, 6])
+def test_plate_without_cross_shear_or_y_rotary_inertia_is_the_eliminated_form(m):
+    """S_y = inf, rho I_y = 0: K_y = B_y k_y^4 + N_y k_y^2, P1's K_m in that limit (derivations)."""
+    stiff = replace(TABLE_1, shear_stiffness_y=np.inf, rotary_inertia_y=0.0)
+    for f in (crossbelt.modal_mobility, belt.wavenumbers):
+        assert_allclose(f(OMEGA, stiff, m=m, sidewall_stiffness=3e4, form="plate"),
+                        f(OMEGA, stiff, m=m, sidewall_stiffness=3e4), rtol=1e-10)
+
+
+@pytest.mark.parametrize("m", [1, 2, 4, 6])
+def test_plate_foundation_is_k_y_plus_the_sidewalls(m):
+    """K_y of issue 13 as printed there (with S_y, not its compliance), and its slope by finite differences."""
+    b = TABLE_1
+    ky = m * np.pi / b.width
+    By, Sy, Ny = (complex_modulus(v, e) for v, e in ((b.bending_stiffness_y, b.bending_loss_factor),
+                                                     (b.shear_stiffness_y, b.shear_loss_factor),
+                                                     (b.tension_y, b.tension_loss_factor)))
+    w = OMEGA
+    A = By * ky**2 - b.rotary_inertia_y * w**2
+    K, dK = crossbelt.modal_stiffness(w, b, m=m, sidewall_stiffness=2e4, form="plate")
+    assert_allclose(K, ky**2 * Sy * A / (Sy + A) + Ny * ky**2 + 4 * 2e4 / b.width, rtol=1e-12)
+    h = 1e-6 * w  # central differences; the pole of K_y is sharp with a loss factor of 0.15
+    Kp, _ = crossbelt.modal_stiffness(w + h, b, m=m, sidewall_stiffness=2e4, form="plate")
+    Km, _ = crossbelt.modal_stiffness(w - h, b, m=m, sidewall_stiffness=2e4, form="plate")
+    assert_allclose(dK, (Kp - Km) / (2 * h), rtol=1e-6)
+
+
+@pytest.mark.parametrize("m", [1, 2, 4, 6])
+@pytest.mark.parametrize("ks", [0.0, 5e4])
+def test_plate_roots_satisfy_the_reduced_relation_and_the_3x3_determinant(m, ks):
+    w = 2 * np.pi * np.geomspace(10, 1e4, 25)
+    k = belt.wavenumbers(w, TABLE_1, m=m, sidewall_stiffness=ks, form="plate")
+    a, b, c = belt.dispersion_coefficients(w, TABLE_1, m=m, sidewall_stiffness=ks, form="plate")
+    res = a[:, None] * k**4 + b[:, None] * k**2 + c[:, None]
+    scale = np.abs(a[:, None] * k**4) + np.abs(b[:, None] * k**2) + np.abs(c[:, None])
+    assert np.max(np.abs(res) / scale) < 1e-12
+    assert np.all(k.imag < 0)
+    A = _plate_matrix(TABLE_1, m, ks)
+    assert max(_relative_det(A(kp, wi)) for wi, pair in zip(w, k, strict=True) for kp in pair) < 1e-9
+
+
+@pytest.mark.parametrize("m", [0, 1, 2, 4, 6])
+@pytest.mark.parametrize("ks, twist", [(0.0, 0.0), (5e4, 0.0), (0.0, 2.0)])
+def test_plate_cut_ons_are_zeros_of_the_3x3_determinant_at_k_zero(m, ks, twist):
+    cut_ons = crossbelt.cut_on_frequencies(LOSSLESS, m=m, sidewall_stiffness=ks, form="plate", twist_stiffness=twist)
+    assert [c.frequency for c in cut_ons] == sorted(c.frequency for c in cut_ons)
+    A = _plate_matrix(LOSSLESS, m, ks, twist)
+
+    def det(f):  # lossless: real; for m = 0 psi_y = P_y sin(0) vanishes, its row and column are not in the mode
+        M = A(0.0, 2 * np.pi * f)
+        return np.linalg.det(M[:2, :2] if m == 0 else M).real
+
+    for c in cut_ons:
+        if c.frequency == 0:
+            assert det(0.0) == 0, c
+        else:  # a simple zero: the determinant changes sign across it
+            assert det(c.frequency * (1 - 1e-7)) * det(c.frequency * (1 + 1e-7)) < 0, c
+    # and nowhere else: it changes sign only there (w, psi_x, psi_y are all there is)
+    changes = np.count_nonzero(np.diff(np.sign([det(f) for f in np.geomspace(1.0, 2e4, 3000)])))
+    assert changes == sum(1 for c in cut_ons if c.frequency > 1.0)
+
+
+def test_plate_m2_has_the_three_cut_ons_of_issue_13():
+    """Flexural, x-rotation sqrt(S_x / rho I_x) / 2 pi (2179 Hz, issue 13) and a y-rotation above the pole of K_y."""
+    b = TABLE_1
+    cut_ons = crossbelt.cut_on_frequencies(b, m=2, form="plate")
+    assert [c.kind for c in cut_ons] == ["flexural", "x-rotation", "y-rotation"]
+    assert_allclose(cut_ons[1].frequency, np.sqrt(b.shear_stiffness / b.rotary_inertia) / (2 * np.pi), rtol=1e-12)
+    ky = 2 * np.pi / b.width
+    pole = np.sqrt((b.shear_stiffness_y + b.bending_stiffness_y * ky**2) / b.rotary_inertia_y) / (2 * np.pi)
+    assert cut_ons[2].frequency > pole > cut_ons[1].frequency
+    assert crossbelt.cut_on_frequency(b, m=2, form="plate") == cut_ons[0].frequency
+    assert crossbelt.rotational_cut_on_frequency(b, m=2, form="plate") == cut_ons[1].frequency
+    # the other forms keep their return type, an array of frequencies
+    assert isinstance(crossbelt.cut_on_frequencies(b, m=2), np.ndarray)
+
+
+@pytest.mark.parametrize("m", [1, 2, 4, 6])
+def test_plate_cut_on_is_where_the_lossless_root_goes_to_zero(m):
+    f_c = crossbelt.cut_on_frequency(LOSSLESS, m=m, form="plate")
+    below, at, above = belt.wavenumbers(2 * np.pi * np.array([0.97, 1.0, 1.03]) * f_c, LOSSLESS, m=m,
+                                        form="plate")[:, 0]
+    assert abs(at) < 1e-3 * abs(above)
+    assert abs(below.imag) > abs(below.real) * 0.999 or below.real == 0  # not propagating below
+    assert above.imag == 0 and above.real > 0  # propagating above
+
+
+def test_plate_without_rotary_inertia_has_only_the_flexural_cut_on():
+    b = replace(TABLE_1, rotary_inertia=0.0, rotary_inertia_y=0.0)
+    assert [c.kind for c in crossbelt.cut_on_frequencies(b, m=2, form="plate")] == ["flexural"]
+
+
+@pytest.mark.parametrize("m", [0, 2, 4, 6])
+def test_plate_modal_input_mobility_is_passive(m):
+    Y = crossbelt.modal_mobility(OMEGA, TABLE_1, m=m, form="plate", sidewall_stiffness=2e4)
+    assert np.all(Y.real >= 0)
+
+
+@pytest.mark.parametrize("m", [1, 2, 4])
+def test_plate_line_force_waves_meet_the_plate_conditions_at_the_force(m):
+    """P1 (34) with the plate's roots against the plate's own 3x3: each wave's (W, P_x, P_y) is the null vector of
+    A(k_p); at x = 0 the bending rotation vanishes (P1 (28)) and the edge force is F / 2 (P1 (27))."""
+    b = TABLE_1
+    w = 2 * np.pi * np.array([120.0, 800.0, 2100.0, 2300.0, 5000.0])
+    k, V = belt.line_force_waves(w, b, m=m, form="plate")
+    A = _plate_matrix(b, m)
+    S = complex_modulus(b.shear_stiffness, b.shear_loss_factor)
+    N = complex_modulus(b.tension, b.tension_loss_factor)
+    for wi, kk, VV in zip(w, k, V, strict=True):
+        psi, force = 0.0, 0.0
+        for kp, Vp in zip(kk, VV, strict=True):
+            null = np.linalg.svd(A(kp, wi))[2][-1].conj()
+            W, Px, _ = null * (Vp / (1j * wi)) / null[0]
+            psi += Px
+            force += -(S * (-1j * kp * W - Px) + N * (-1j * kp * W))  # -(Q + N w') at x = 0+
+        assert abs(psi) < 1e-8 * max(abs(Vp / (1j * wi) * kp) for kp, Vp in zip(kk, VV, strict=True))
+        assert_allclose(force, 0.5, rtol=1e-8)
+
+
+def test_plate_point_mobility_sums_the_plate_modes():
+    Y = crossbelt.point_mobility(OMEGA, TABLE_1, m_max=6, form="plate", tail=False)
+    terms = sum(crossbelt.modal_mobility(OMEGA, TABLE_1, m=m, form="plate") for m in (0, 2, 4, 6)) / TABLE_1.width
+    assert_allclose(Y, terms, rtol=1e-12)
+    assert np.all(Y.real >= 0)
+
+
+# -- twist stiffness: three root pairs ------------------------------------------------------------
+
+
+@pytest.mark.parametrize("omega", [900.0, np.linspace(10, 1e4, 7), np.ones((2, 3)) * 9e3])
+def test_plate_wavenumbers_shape(omega):
+    assert np.shape(crossbelt.plate_wavenumbers(omega, TABLE_1, m=2, twist_stiffness=1.0)) == np.shape(omega) + (3,)
+    assert np.shape(crossbelt.plate_wavenumbers(omega, TABLE_1, m=2)) == np.shape(omega) + (3,)
+    assert np.shape(belt.wavenumbers(omega, TABLE_1, m=2, form="plate")) == np.shape(omega) + (2,)
+
+
+@pytest.mark.parametrize("m", [0, 2, 4])
+def test_zero_twist_is_the_plate_form_plus_an_infinite_psi_y_branch(m):
+    k = crossbelt.plate_wavenumbers(OMEGA, TABLE_1, m=m, sidewall_stiffness=2e4)
+    assert_allclose(k[..., :2], belt.wavenumbers(OMEGA, TABLE_1, m=m, sidewall_stiffness=2e4, form="plate"),
+                    rtol=1e-14)
+    assert np.all(np.isinf(k[..., 2])) and np.all(k[..., 2].imag < 0)
+
+
+@pytest.mark.parametrize("m", [2, 4])
+def test_small_twist_tends_to_the_plate_and_its_psi_y_branch_to_the_limit(m):
+    b, D = TABLE_1, 1e-4
+    k = crossbelt.plate_wavenumbers(OMEGA, b, m=m, twist_stiffness=D)
+    k_plate = belt.wavenumbers(OMEGA, b, m=m, form="plate")
+    assert np.max(np.abs(k[..., :2] - k_plate) / np.abs(k_plate)) < 1e-3
+    ky = m * np.pi / b.width
+    Dy = (complex_modulus(b.shear_stiffness_y, b.shear_loss_factor)
+          + complex_modulus(b.bending_stiffness_y, b.bending_loss_factor) * ky**2 - b.rotary_inertia_y * OMEGA**2)
+    Dc = D * (1 + 1j * b.bending_loss_factor)
+    assert_allclose(k[..., 2] ** 2 * Dc, -Dy, rtol=1e-2)
+
+
+@pytest.mark.parametrize("m", [1, 2, 6])
+@pytest.mark.parametrize("twist", [0.5, 5.0, 50.0])
+def test_twisted_plate_roots_satisfy_the_3x3_determinant_and_decay(m, twist):
+    w = 2 * np.pi * np.geomspace(10, 1e4, 15)
+    k = crossbelt.plate_wavenumbers(w, TABLE_1, m=m, twist_stiffness=twist, sidewall_stiffness=1e4)
+    assert np.all(k.imag < 0)
+    A = _plate_matrix(TABLE_1, m, 1e4, twist)
+    assert max(_relative_det(A(kp, wi)) for wi, roots in zip(w, k, strict=True) for kp in roots) < 1e-8
+
+
+def test_twist_raises_the_x_rotation_cut_on():
+    f0 = crossbelt.rotational_cut_on_frequency(TABLE_1, m=2, form="plate")
+    f1 = crossbelt.rotational_cut_on_frequency(TABLE_1, m=2, form="plate", twist_stiffness=5.0)
+    assert f1 > f0
+    assert crossbelt.rotational_cut_on_frequency(TABLE_1, m=0, form="plate", twist_stiffness=5.0) == f0
+
+
+@pytest.mark.parametrize("bad", [-1.0, np.nan, np.inf, "stiff"])
+def test_bad_twist_stiffness_names_it(bad):
+    with pytest.raises(ValueError, match="twist_stiffness"):
+        crossbelt.plate_wavenumbers(OMEGA, TABLE_1, m=2, twist_stiffness=bad)
+    with pytest.raises(ValueError, match="twist_stiffness"):
+        crossbelt.cut_on_frequencies(TABLE_1, m=2, form="plate", twist_stiffness=bad)
+
+
+def test_twist_needs_the_plate_form_and_a_finite_shear():
+    with pytest.raises(ValueError, match="twist_stiffness"):
+        crossbelt.cut_on_frequencies(TABLE_1, m=2, twist_stiffness=1.0)
+    with pytest.raises(ValueError, match="shear_stiffness_y"):
+        crossbelt.plate_wavenumbers(OMEGA, replace(TABLE_1, shear_stiffness_y=np.inf), m=2, twist_stiffness=1.0)
+
+
+@pytest.mark.parametrize("call", [
+    lambda: belt.wavenumbers(OMEGA, TABLE_1, m=2, form="plate", y_rotary_inertia=True),
+    lambda: crossbelt.cut_on_frequencies(TABLE_1, m=2, form="plate", y_rotary_inertia=True),
+])
+def test_the_plate_keeps_rho_i_y_and_refuses_the_paper_option(call):
+    with pytest.raises(ValueError, match="y_rotary_inertia"):
+        call()
+
+
+@pytest.mark.parametrize("form", ["Plate", "mindlin", None])
+def test_unknown_form_names_the_parameter(form):
+    with pytest.raises(ValueError, match="form must be one of"):
+        crossbelt.modal_mobility(OMEGA, TABLE_1, m=2, form=form)

@@ -80,6 +80,28 @@ def sidewall_stiffness(value):
     return k
 
 
+def twist_stiffness(value):
+    """Twist stiffness per width of the plate strip: a finite real number ``>= 0`` (``ValueError`` otherwise).
+
+    Parameters
+    ----------
+    value : float
+        D_xy [N m] (:func:`tyrewave.crossbelt.plate_wavenumbers`; not in the papers).
+
+    Returns
+    -------
+    float
+        D_xy [N m].
+    """
+    try:
+        d = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"twist_stiffness must be a real number >= 0 [N m], got {value!r}") from None
+    if not np.isfinite(d) or d < 0:
+        raise ValueError(f"twist_stiffness must be finite and >= 0 [N m] (valid range [0, inf)), got {value!r}")
+    return d
+
+
 def position(x):
     """Distance along the belt: finite real numbers (``ValueError`` otherwise).
 
@@ -102,12 +124,13 @@ def position(x):
     return xx
 
 
-#: The belt's dispersion forms: the foundation carried through the elimination of the rotation, or P1's.
-BELT_FORMS = ("eliminated", "paper")
+#: The belt's dispersion forms: the foundation carried through the elimination of the rotation, P1's, or the
+#: exact orthotropic Mindlin plate strip.
+BELT_FORMS = ("eliminated", "paper", "plate")
 
 
 def belt_form(form):
-    """The belt's dispersion form, ``"eliminated"`` or ``"paper"``; ``"exact"``, its old name, warns.
+    """The belt's dispersion form, ``"eliminated"``, ``"paper"`` or ``"plate"``; ``"exact"``, an old name, warns.
 
     ``"exact"`` named the one-dimensional elimination of P1 (3)-(7) with the foundation of (9);
     for a cross-belt mode m > 0 that is not the exact plate, so it was renamed (tyrewave 0.2;
@@ -115,14 +138,14 @@ def belt_form(form):
 
     Parameters
     ----------
-    form : {"eliminated", "paper", "exact"}
+    form : {"eliminated", "paper", "plate", "exact"}
         The form (see :func:`tyrewave.belt.dispersion_coefficients`); anything else raises a
         ValueError.
 
     Returns
     -------
     str
-        ``"eliminated"`` or ``"paper"`` (``"exact"`` becomes ``"eliminated"`` with a
+        ``"eliminated"``, ``"paper"`` or ``"plate"`` (``"exact"`` becomes ``"eliminated"`` with a
         DeprecationWarning).
     """
     if form == "exact":

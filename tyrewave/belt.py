@@ -57,10 +57,11 @@ CharacteristicWavenumbers = namedtuple(
 CharacteristicWavenumbers.__doc__ = """k_t, k_b, k_s, k_c of P1 (11)-(14) [rad/m], outgoing roots."""
 
 
-def _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia=False):
+def _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia=False, form="eliminated"):
     """Stiffness per area under the belt and its omega-slope: 2 K_s / b for m = 0 (P1 (9), (46)),
-    plus the cross-belt stiffness of mode m (P1 (39)-(44)) [N/m^3]."""
-    return modal_stiffness(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, y_rotary_inertia=y_rotary_inertia)
+    plus the cross-belt stiffness of mode m (P1 (39)-(44), or the plate's K_y for form="plate") [N/m^3]."""
+    return modal_stiffness(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, y_rotary_inertia=y_rotary_inertia,
+                           form=form)
 
 
 def characteristic_wavenumbers(omega, belt):
@@ -113,20 +114,26 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="e
         c = -(k_{bx}^4 - k_{sx}^2 k_{cx}^2) + \frac{K}{B_x}\left(1 - \frac{\omega^2\rho I}{S_x}\right)
 
     and ``form="paper"`` drops ``K / S_x`` from b and ``-K omega^2 rho I / (B_x S_x)`` from c
-    (P1 (10), (17) and (44) keep the foundation in the constant term only).
+    (P1 (10), (17) and (44) keep the foundation in the constant term only). ``form="plate"`` is the
+    exact orthotropic Mindlin plate strip under P1's mode shapes (42): the same a, b, c as
+    ``"eliminated"`` with the plate's foundation ``K = K_y(omega) + K_s,m``
+    (:func:`tyrewave.foundation.modal_stiffness`), for psi_y eliminated from the plate's 3x3 system
+    leaves exactly the Timoshenko belt in x on that foundation (:func:`tyrewave.derivations.plate_reduction`).
 
     Parameters
     ----------
     omega, belt, m, sidewall_stiffness, y_rotary_inertia
         As for :func:`wavenumbers` (omega [rad/s] ``>= 0``, m an integer ``>= 0``, K_s [N/m^2]
         with ``Im K_s >= 0``).
-    form : {"eliminated", "paper"}, optional
+    form : {"eliminated", "paper", "plate"}, optional
         ``"eliminated"`` (default): the relation that follows from P1 (3)-(7) with the
         foundation of (9), the bending rotation eliminated (for a cross-belt mode m > 0 the
         mode's foundation K_m carried through the same one-dimensional elimination: not the
         exact plate), errata P1-eq10-foundation. ``"paper"``: P1 (17) with its constant term's
-        sign corrected, the foundation only in the constant term. ``"exact"``, the old name of
-        ``"eliminated"``, still works with a DeprecationWarning.
+        sign corrected, the foundation only in the constant term. ``"plate"``: the exact plate
+        strip (above; without twist stiffness, see :func:`tyrewave.crossbelt.plate_wavenumbers`);
+        for m = 0 it is ``"eliminated"``. ``"exact"``, the old name of ``"eliminated"``, still works
+        with a DeprecationWarning.
 
     Returns
     -------
@@ -145,7 +152,7 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="e
     """
     form = _validate.belt_form(form)
     w = _validate.frequency(omega)
-    K, _ = _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia)
+    K, _ = _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia, form)
     B, s, N = _moduli(belt)
     mu, rhoI = belt.mass_per_area, belt.rotary_inertia
     phi, chi = N * s, N / B
@@ -153,7 +160,7 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="e
     ks2 = w**2 * mu * s
     kb4 = w**2 * mu / B
     a = np.broadcast_to(1.0 + phi + 0j, np.broadcast(w, K).shape)
-    if form == "eliminated":
+    if form in ("eliminated", "plate"):
         b = chi - (1.0 + phi) * kc2 - ks2 + K * s
         c = -(kb4 - ks2 * kc2) + (K / B) * (1.0 - w**2 * rhoI * s)
     else:
@@ -184,7 +191,8 @@ def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", 
         k^2 = \frac{-b \pm \sqrt{b^2 - 4ac}}{2a},
 
     root 1 the one with the larger real part, each ``k`` the outgoing root of its ``k^2``. For a mode m > 0 the
-    relation is P1 (44), corrected: see errata P1-eq44-sidewall-sign.
+    relation is P1 (44), corrected: see errata P1-eq44-sidewall-sign; with ``form="plate"`` it is the exact
+    orthotropic Mindlin plate strip, still a quadratic in k^2 at each omega.
 
     Parameters
     ----------
@@ -201,11 +209,11 @@ def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", 
         K_s, dynamic stiffness per length of ONE sidewall [N/m^2], finite with ``Im K_s >= 0``
         (passive), a scalar or an array broadcastable with omega; both sidewalls load the belt
         with ``2 K_s / b`` per area (``4 K_s / b`` on a mode m > 0). 0 by default.
-    form : {"eliminated", "paper"}, optional
+    form : {"eliminated", "paper", "plate"}, optional
         See :func:`dispersion_coefficients`.
     y_rotary_inertia : bool, optional
         Keep the term ``-rho I_y k_sy^2`` of mu' in P1 (39) that the paper drops (see
-        :mod:`tyrewave.crossbelt`); False by default.
+        :mod:`tyrewave.crossbelt`); False by default; not with ``form="plate"`` (``ValueError``).
 
     Returns
     -------
@@ -415,14 +423,15 @@ def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="elim
     P1 (34) as printed, re-derived from (23)-(33) in the book. Each wave obeys (24)-(25),
     ``S alpha_p = B (k_p^2 - k_c^2) beta_p``; P1 (30) is their sum at x = 0, where
     ``sum_p beta_p = 0`` by (28), so its missing ``k_c^2`` term is zero there and (30) is right
-    as printed.
+    as printed. For ``form="plate"`` (34) is exact too: without twist psi_y has no x-derivative,
+    so it needs no condition at x = 0 and the line-force problem is the belt's on the foundation K_y.
     """
     w = _validate.frequency(omega)
     xx = np.abs(_validate.position(x))
     k, V = line_force_waves(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, form=form,
                             y_rotary_inertia=y_rotary_inertia)
     B, s, N = _moduli(belt)
-    K = np.broadcast_to(_foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia)[0], w.shape)
+    K = np.broadcast_to(_foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia, form)[0], w.shape)
     with np.errstate(invalid="ignore"):
         Y = V[..., 0] * np.exp(-1j * k[..., 0] * xx) + V[..., 1] * np.exp(-1j * k[..., 1] * xx)
     if np.any(w == 0):

@@ -28,17 +28,38 @@ so that m = 0 is exactly the one-dimensional belt; ``form="paper"`` is (44).
 Either is a one-dimensional reduction of the plate strip, not its exact
 solution (the old name ``form="exact"`` warns and means ``"eliminated"``).
 
+The exact plate strip
+---------------------
+``form="plate"`` is the orthotropic Mindlin plate (w, psi_x, psi_y; B_x, B_y,
+S_x, S_y, N_x, N_y, rho I_x, rho I_y; no twist stiffness) under the mode
+shapes (42), which solve it exactly between guided edges (``w_y = psi_y = 0``,
+no edge force; :func:`tyrewave.derivations.plate_mode_edges`). Eliminating
+psi_y from its 3x3 system leaves the Timoshenko belt in x on the foundation
+
+    K_y(omega) = k_y^2 S_y (B_y k_y^2 - rho I_y omega^2) / (S_y + B_y k_y^2 - rho I_y omega^2) + N_y k_y^2
+
+(:func:`tyrewave.derivations.plate_reduction`), so its relation is the
+eliminated one with K_m -> K_y + K_sidewall,m, a quadratic in k^2 as fast as the
+one-dimensional belt. Each mode m > 0 has three k = 0 frequencies
+(:func:`cut_on_frequencies` with ``form="plate"``): the flexural cut-on, the
+x-rotation ``sqrt(S_x / rho I_x)`` and a y-rotation above the pole of K_y. A
+twist stiffness D_xy (not in the papers) couples psi_y into the x-waves and
+gives three root pairs: :func:`plate_wavenumbers`.
+
 The final term of mu' in P1 (39), ``-rho I_y k_sy^2``, is dropped by the paper
 ("its inclusion gives a negative total inertia at some frequencies");
 ``y_rotary_inertia=True`` keeps it (for every m, m = 0 included).
 """
+
+from typing import NamedTuple
 
 import numpy as np
 from scipy.optimize import brentq
 
 from . import _validate
 from . import belt as _belt
-from .foundation import cross_wavenumber, modal_stiffness, sidewall_modal_stiffness
+from .conventions import outgoing_root
+from .foundation import belt_moduli, cross_moduli, cross_wavenumber, modal_stiffness, sidewall_modal_stiffness
 
 __all__ = [
     "cross_wavenumber",
@@ -46,6 +67,7 @@ __all__ = [
     "sidewall_modal_stiffness",
     "modal_stiffness",
     "modal_force",
+    "CutOn",
     "cut_on_frequencies",
     "cut_on_frequency",
     "rotational_cut_on_frequency",
@@ -53,7 +75,16 @@ __all__ = [
     "modal_mobility",
     "point_mobility",
     "point_mobility_terms",
+    "plate_wavenumbers",
 ]
+
+
+class CutOn(NamedTuple):
+    """A k = 0 frequency of a cross-belt mode of the plate strip (:func:`cut_on_frequencies`, ``form="plate"``)."""
+
+    frequency: float  #: f [Hz], lossless
+    kind: str  #: "flexural", "x-rotation" or "y-rotation"
+
 
 
 @_validate.keyword_only("m", ("y", "m", "belt"))
@@ -118,8 +149,9 @@ def modal_force(*, m):
 
 
 @_validate.keyword_only("m", ("belt", "m"))
-def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False, f_max=2.0e4):
-    """Frequencies [Hz] where a lossless root of mode m passes through k = 0, ascending.
+def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False, f_max=2.0e4,
+                       twist_stiffness=0.0):
+    r"""Frequencies [Hz] where a lossless root of mode m passes through k = 0, ascending.
 
     P1 (44), corrected: see errata P1-eq44-sidewall-sign (and, in the default eliminated form,
     P1-eq10-foundation).
@@ -131,6 +163,19 @@ def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_
     starts to propagate) and the second the cut-on of its rotational wave (root 2); for m = 0
     without sidewall root 1 propagates from 0 Hz and the only one is the rotational cut-on.
 
+    With ``form="plate"`` every k = 0 frequency of the exact plate strip in closed form, each with its
+    kind: the zeros of the 3x3 determinant at k = 0 (:func:`tyrewave.derivations.plate_cut_ons`),
+
+    .. math::
+
+        \rho I_x\omega^2 = S_x + D_{xy}k_y^2 \ (\text{x-rotation}), \quad
+        (\mu_x\omega^2 - K_{s,m} - N_yk_y^2)(1 + A/S_y) = k_y^2 A,\ A = B_yk_y^2 - \rho I_y\omega^2
+
+    the second a quadratic in omega^2 whose smaller root is the flexural cut-on and whose larger (above the
+    pole of K_y, :func:`tyrewave.foundation.modal_stiffness`) the y-rotation. For m = 0 psi_y vanishes
+    (P1 (42)'s ``sin 0``): the flexural k = 0 is ``mu_x omega^2 = 2 K_s / b`` (0 Hz without sidewall, the
+    tension wave) and the x-rotation P1 (17)'s rotational cut-on.
+
     Parameters
     ----------
     belt : Belt
@@ -141,18 +186,30 @@ def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_
         ``cut_on_frequencies(belt, m)`` warns).
     sidewall_stiffness : float, optional
         K_s of one sidewall [N/m^2], a scalar; its real part is used (lossless). 0 by default.
-    form : {"eliminated", "paper"}, optional
+    form : {"eliminated", "paper", "plate"}, optional
         As for :func:`tyrewave.belt.dispersion_coefficients`.
     y_rotary_inertia : bool, optional
-        Keep the term ``-rho I_y k_sy^2`` of mu' in P1 (39); False by default.
+        Keep the term ``-rho I_y k_sy^2`` of mu' in P1 (39); False by default (not with ``"plate"``).
     f_max : float, optional
         Upper end of the search [Hz], ``> 0.1``; 20 kHz by default.
+    twist_stiffness : float, optional
+        D_xy [N m], ``>= 0``, for ``form="plate"`` only (see :func:`plate_wavenumbers`); 0 by default.
 
     Returns
     -------
-    ndarray of float, shape ``(n,)``
-        The n sign changes in (0.1 Hz, f_max) [Hz], ascending; empty if there is none.
+    ndarray of float, shape ``(n,)``, or tuple of CutOn
+        The n sign changes in (0.1 Hz, f_max) [Hz], ascending; empty if there is none. With
+        ``form="plate"``: a tuple of :class:`CutOn` (frequency [Hz], kind), ascending, those in
+        [0, f_max].
     """
+    D = _validate.twist_stiffness(twist_stiffness)
+    if _validate.belt_form(form) == "plate":
+        if y_rotary_inertia:
+            raise ValueError("y_rotary_inertia applies to the forms 'eliminated' and 'paper'; form='plate' keeps "
+                             "rho I_y exactly (y_rotary_inertia must be False)")
+        return _plate_cut_ons(belt, _validate.mode_order(m), float(np.real(sidewall_stiffness)), D, f_max)
+    if D:
+        raise ValueError(f"twist_stiffness applies to form='plate' only, got {twist_stiffness!r} with form={form!r}")
     lossless = belt.lossless()
     ks = float(np.real(sidewall_stiffness))
 
@@ -163,6 +220,35 @@ def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_
         return np.real(c)
 
     return _sign_changes(const, f_max)
+
+
+def _plate_cut_ons(belt, m, ks, twist, f_max):
+    """The k = 0 frequencies of the lossless plate strip, :func:`cut_on_frequencies` with ``form="plate"``."""
+    ky = cross_wavenumber(belt, m=m)
+    mu, rIx, rIy = belt.mass_per_area, belt.rotary_inertia, belt.rotary_inertia_y
+    By, Ny = belt.bending_stiffness_y, belt.tension_y
+    sy = 0.0 if np.isinf(belt.shear_stiffness_y) else 1.0 / belt.shear_stiffness_y
+    G = float(np.real(sidewall_modal_stiffness(belt, ks, m=m))) + Ny * ky**2
+    found = []
+    if m == 0:  # psi_y = P_y sin(0) = 0: the vertical balance alone
+        omega2 = [(G / mu, "flexural")]
+    else:  # a2 W^2 + a1 W + a0 = 0, W = omega^2: (mu W - G)(1 + s_y A) - k_y^2 A = 0, A = B_y k_y^2 - rho I_y W
+        a2 = mu * sy * rIy
+        a1 = -(mu * (1.0 + sy * By * ky**2) + rIy * (G * sy + ky**2))
+        a0 = G * (1.0 + sy * By * ky**2) + By * ky**4
+        if a2 == 0:
+            omega2 = [(-a0 / a1, "flexural")]
+        else:
+            q = -0.5 * (a1 - np.sqrt(a1 * a1 - 4.0 * a2 * a0))  # a1 < 0: no cancellation
+            low, high = sorted((a0 / q, q / a2))
+            omega2 = [(low, "flexural"), (high, "y-rotation")]
+    if rIx > 0 and not np.isinf(belt.shear_stiffness):
+        omega2.append(((belt.shear_stiffness + twist * ky**2) / rIx, "x-rotation"))
+    for W2, kind in omega2:
+        f = np.sqrt(W2) / (2 * np.pi) if W2 >= 0 else np.nan
+        if f <= f_max:
+            found.append(CutOn(float(f), kind))
+    return tuple(sorted(found))
 
 
 def _sign_changes(g, f_max):
@@ -216,7 +302,8 @@ def cut_on_frequency(belt, *, m, **kwargs):
 
     and the cut-on is the first zero of the mode's factor ``K_m - omega^2 mu_x``, which for a
     high mode on a narrow belt lies above the rotational cut-on; with ``form="paper"`` or
-    ``y_rotary_inertia`` it is the first zero of c (:func:`cut_on_frequencies`).
+    ``y_rotary_inertia`` it is the first zero of c (:func:`cut_on_frequencies`). With ``form="plate"``
+    it is the plate's ``"flexural"`` k = 0 frequency (:func:`cut_on_frequencies`).
 
     Parameters
     ----------
@@ -226,7 +313,7 @@ def cut_on_frequency(belt, *, m, **kwargs):
         Cross-belt mode order, an integer ``>= 0`` (keyword; the old positional call
         ``cut_on_frequency(belt, m)`` warns).
     **kwargs
-        ``sidewall_stiffness``, ``form``, ``y_rotary_inertia`` and ``f_max``, as for
+        ``sidewall_stiffness``, ``form``, ``y_rotary_inertia``, ``f_max`` and ``twist_stiffness``, as for
         :func:`cut_on_frequencies`.
 
     Returns
@@ -237,8 +324,15 @@ def cut_on_frequency(belt, *, m, **kwargs):
     m = _validate.mode_order(m)
     if m == 0 and not np.any(np.real(kwargs.get("sidewall_stiffness", 0.0))):
         return 0.0
+    if _validate.belt_form(kwargs.get("form", "eliminated")) == "plate":
+        return _plate_kind(cut_on_frequencies(belt, m=m, **kwargs), "flexural")
     f = _mode_factor_zeros(belt, m, kwargs) if _factored(kwargs) else cut_on_frequencies(belt, m=m, **kwargs)
     return float(f[0]) if f.size else np.nan
+
+
+def _plate_kind(cut_ons, kind):
+    """The frequency [Hz] of the first of the plate's cut-ons of that kind; NaN if there is none."""
+    return next((c.frequency for c in cut_ons if c.kind == kind), np.nan)
 
 
 @_validate.keyword_only("m", ("belt", "m"))
@@ -256,7 +350,9 @@ def rotational_cut_on_frequency(belt, *, m, **kwargs):
 
     (:func:`tyrewave.belt.rotational_cut_on`; P1 prints 1.5 kHz, errata P1-fig4-cut-on). With
     ``form="paper"`` or ``y_rotary_inertia`` it is the second zero of the constant term of
-    :func:`cut_on_frequencies` (the first for m = 0 without a sidewall).
+    :func:`cut_on_frequencies` (the first for m = 0 without a sidewall). With ``form="plate"`` it is
+    the plate's ``"x-rotation"``, ``sqrt(S_x / rho I_x) / 2 pi`` without twist, P1's rotational wave of
+    section 2 for every m; the plate's ``"y-rotation"`` is in :func:`cut_on_frequencies`.
 
     Parameters
     ----------
@@ -271,6 +367,8 @@ def rotational_cut_on_frequency(belt, *, m, **kwargs):
         form); NaN where the constant term only touches zero.
     """
     m = _validate.mode_order(m)
+    if _validate.belt_form(kwargs.get("form", "eliminated")) == "plate":
+        return _plate_kind(cut_on_frequencies(belt, m=m, **kwargs), "x-rotation")
     if _factored(kwargs):
         return float(_belt.rotational_cut_on(belt))
     f = cut_on_frequencies(belt, m=m, **kwargs)
@@ -433,3 +531,102 @@ def point_mobility(omega, belt, x=0.0, *, m_max=40, sidewall_stiffness=0.0, form
     if tail and M > 0 and np.all(np.asarray(x) == 0):
         total = total + terms[-1] * M**2 / (2.0 * (M + 1))
     return total
+
+
+@_validate.keyword_only("m", ("omega", "belt", "m"))
+def plate_wavenumbers(omega, belt, *, m, twist_stiffness=0.0, sidewall_stiffness=0.0):
+    r"""The three root pairs of the plate strip with twist stiffness D_xy (not in the papers), mode m.
+
+    The orthotropic Mindlin plate of :func:`tyrewave.derivations.plate_energy` with the twist energy
+    ``D_xy (psi_x,y + psi_y,x)^2 / 2`` under P1's mode shapes (42): the twist puts ``-D_xy k^2`` on psi_y
+    and couples it to psi_x, so psi_y takes part in the x-waves and the determinant of the 3x3 system
+    (:func:`tyrewave.derivations.plate_mode_system`) is a cubic in ``q = k^2``. With
+    ``M_11 = mu omega^2 - K_s,m - (S_y + N_y) k_y^2 - (S_x + N_x) q``,
+    ``M_22 = rho I_x omega^2 - S_x - D_xy k_y^2 - B_x q`` and
+    ``M_33 = rho I_y omega^2 - S_y - B_y k_y^2 - D_xy q``,
+
+    .. math::
+
+        \det = M_{11}M_{22}M_{33} - D_{xy}^2k_y^2q\,M_{11} - S_x^2q\,M_{33} - 2S_xS_yD_{xy}k_y^2q
+        - S_y^2k_y^2M_{22} = 0
+
+    (P1's plate, :func:`tyrewave.belt.wavenumbers` with ``form="plate"``, at ``D_xy = 0``, when the q^3
+    term vanishes). Solved at every omega at once: the eigenvalues of the cubic's companion matrices,
+    polished by two Newton steps; in the Kirchhoff limit the twist is P1 (38)'s cross-modulus
+    ``B_xy = 2 D_xy``.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], ``>= 0``.
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`); complex moduli from its loss factors (the twist takes
+        the bending loss factor). With ``twist_stiffness > 0`` its shear stiffnesses S_x, S_y must be
+        finite (``ValueError``).
+    m : int
+        Cross-belt mode order, an integer ``>= 0``.
+    twist_stiffness : float, optional
+        D_xy [N m], finite and ``>= 0`` (``ValueError`` otherwise); 0 by default.
+    sidewall_stiffness : array_like, optional
+        K_s of one sidewall [N/m^2], as for :func:`tyrewave.belt.wavenumbers`; 0 by default.
+
+    Returns
+    -------
+    k : ndarray of complex, shape ``omega.shape + (3,)``
+        Root 1, root 2 and root 3 [rad/m], each the outgoing root (``Im k <= 0``, ``Re k > 0`` where real)
+        under ``exp(+i omega t)``, waves ``exp(-i k x)``. Root 3 is the psi_y branch, the root with the
+        largest ``|k^2|`` (for a small D_xy, ``k_3^2 -> -(S_y + B_y k_y^2 - rho I_y omega^2) / D_xy``); roots
+        1 and 2 are the other two, root 1 the larger ``Re k^2``, as in :func:`tyrewave.belt.wavenumbers`.
+        Where the twist vanishes (``D_xy = 0``), and for m = 0 (psi_y is ``P_y sin 0 = 0``: the mode has no
+        psi_y), roots 1 and 2 are exactly those of ``form="plate"`` and root 3 is infinite, in the
+        direction of the limit ``D_xy -> 0+``, ``sqrt(-(S_y + B_y k_y^2 - rho I_y omega^2))``: without twist
+        psi_y is a local resonance of each cross-section, at the pole of K_y, not a wave.
+    """
+    w = _validate.frequency(omega)
+    D = _validate.twist_stiffness(twist_stiffness)
+    m = _validate.mode_order(m)
+    ky = cross_wavenumber(belt, m=m)
+    B, sx, N = belt_moduli(belt)
+    By, sy, Ny = cross_moduli(belt)
+    Dc = D * (1.0 + 1j * belt.bending_loss_factor)
+    Ks = sidewall_modal_stiffness(belt, sidewall_stiffness, m=m)
+    mu, rIx, rIy = belt.mass_per_area, belt.rotary_inertia, belt.rotary_inertia_y
+    shape = np.broadcast(w, Ks).shape
+    if D == 0 or m == 0:
+        k12 = _belt.wavenumbers(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, form="plate")
+        if sy:  # k_3^2 -> -(S_y + B_y k_y^2 - rho I_y omega^2) / D_xy
+            direction = outgoing_root(np.sqrt(-(1.0 / sy + By * ky**2 - rIy * w**2)))
+        else:
+            direction = np.full(w.shape, -1j)
+        direction = np.broadcast_to(direction, shape)
+        k3 = np.empty(shape, dtype=complex)
+        k3.real = np.where(direction.real != 0, np.inf, 0.0)
+        k3.imag = np.where(direction.imag != 0, -np.inf, 0.0)
+        return np.concatenate([k12, k3[..., None]], axis=-1)
+    if sx == 0 or sy == 0:
+        raise ValueError("twist_stiffness > 0 needs finite shear_stiffness and shear_stiffness_y (a Mindlin plate)")
+    S, Sy = 1.0 / sx, 1.0 / sy
+    # M_ii = p_i + q_i q
+    p1, q1 = mu * w**2 - Ks - (Sy + Ny) * ky**2, -(S + N)
+    p2, q2 = rIx * w**2 - S - Dc * ky**2, -B
+    p3, q3 = rIy * w**2 - Sy - By * ky**2, -Dc
+    c3 = q1 * q2 * q3
+    c2 = q1 * q2 * p3 + q1 * p2 * q3 + p1 * q2 * q3 - Dc**2 * ky**2 * q1 - S**2 * q3
+    c1 = (q1 * p2 * p3 + p1 * q2 * p3 + p1 * p2 * q3 - Dc**2 * ky**2 * p1 - S**2 * p3
+          - 2.0 * S * Sy * Dc * ky**2 - Sy**2 * ky**2 * q2)
+    c0 = p1 * p2 * p3 - Sy**2 * ky**2 * p2
+    c3, c2, c1, c0 = np.broadcast_arrays(c3, c2, c1, c0)
+    companion = np.zeros(shape + (3, 3), dtype=complex)
+    companion[..., 0, 0], companion[..., 0, 1], companion[..., 0, 2] = -c2 / c3, -c1 / c3, -c0 / c3
+    companion[..., 1, 0] = companion[..., 2, 1] = 1.0
+    q = np.linalg.eigvals(companion)
+    for _ in range(2):  # Newton on the cubic itself
+        f = ((c3[..., None] * q + c2[..., None]) * q + c1[..., None]) * q + c0[..., None]
+        df = (3.0 * c3[..., None] * q + 2.0 * c2[..., None]) * q + c1[..., None]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            q = np.where(df != 0, q - f / df, q)
+    order = np.argsort(np.abs(q), axis=-1)
+    q = np.take_along_axis(q, order, axis=-1)
+    swap = q[..., 1].real > q[..., 0].real
+    r1, r2 = np.where(swap, q[..., 1], q[..., 0]), np.where(swap, q[..., 0], q[..., 1])
+    return outgoing_root(np.sqrt(np.stack([r1, r2, q[..., 2]], axis=-1)))

@@ -1,9 +1,11 @@
-"""The foundation under the one-dimensional belt: P1 (9), (39)-(46).
+"""The foundation under the one-dimensional belt: P1 (9), (39)-(46), and the exact plate strip's K_y(omega).
 
 Below :mod:`tyrewave.belt` and :mod:`tyrewave.crossbelt`, which both use it:
 the belt's complex moduli in x and in y, the cross-belt wavenumber of mode m,
 the sidewalls' modal stiffness and the stiffness per area that mode m puts
-under the belt (m = 0: the sidewalls only, P1 (9)). Time convention
+under the belt (m = 0: the sidewalls only, P1 (9)): P1's K_m of (44), or the exact
+orthotropic Mindlin strip's K_y(omega) (``form="plate"``, :func:`tyrewave.derivations.plate_reduction`).
+Time convention
 ``exp(+i omega t)``, lossy moduli ``X (1 + i eta)`` (:mod:`tyrewave.conventions`).
 """
 
@@ -111,7 +113,7 @@ def sidewall_modal_stiffness(belt, sidewall_stiffness, *, m):
 
 
 @_validate.keyword_only("m", ("omega", "belt", "m"))
-def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=False):
+def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=False, form="eliminated"):
     r"""Foundation stiffness per area that mode m puts under the belt, and its slope, P1 (39)-(40) and (44).
 
     P1 (44), corrected: see errata P1-eq44-sidewall-sign (the sidewalls' term moves to the left
@@ -125,6 +127,18 @@ def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=
     with ``k_y = m pi / b``, ``phi_y = N_y / S_y``, ``k_sy^2 = omega^2 mu_x / S_y``,
     ``k_cy^2 = omega^2 rho I_y / B_y`` (40) and the sidewalls' :func:`sidewall_modal_stiffness`.
     For m = 0 only the sidewalls remain, ``2 K_s / b`` of P1 (9).
+
+    With ``form="plate"`` it is the exact foundation of the orthotropic Mindlin plate strip under P1's mode
+    shapes (42), psi_y eliminated (:func:`tyrewave.derivations.plate_reduction`):
+
+    .. math::
+
+        K_m(\omega) = \frac{k_y^2 S_y (B_y k_y^2 - \rho I_y\omega^2)}{S_y + B_y k_y^2 - \rho I_y\omega^2}
+        + N_y k_y^2 + K_{s,m}
+
+    (written with ``1/S_y`` so that ``S_y = inf`` is exact), which has a pole where
+    ``rho I_y omega^2 = S_y + B_y k_y^2`` (lossless) and tends to P1's ``B_y k_y^4 + N_y k_y^2`` for
+    ``S_y -> inf``, ``rho I_y -> 0``.
 
     Parameters
     ----------
@@ -142,7 +156,12 @@ def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=
         default.
     y_rotary_inertia : bool, optional
         Keep the term ``-rho I_y k_sy^2`` of mu' in P1 (39) that the paper drops (it adds
-        ``rho I_y mu_x omega^4 / S_y`` to K_m); False by default.
+        ``rho I_y mu_x omega^4 / S_y`` to K_m); False by default. Not with ``form="plate"``, which keeps
+        rho I_y exactly (``ValueError``).
+    form : {"eliminated", "paper", "plate"}, optional
+        ``"eliminated"`` (default) and ``"paper"`` share P1's K_m (they differ in how it enters the
+        dispersion relation, :func:`tyrewave.belt.dispersion_coefficients`); ``"plate"``: the exact
+        plate's K_y(omega) above.
 
     Returns
     -------
@@ -154,6 +173,15 @@ def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=
     ky = cross_wavenumber(belt, m=m)
     B, s, N = cross_moduli(belt)
     mu, rhoI = belt.mass_per_area, belt.rotary_inertia_y
+    if _validate.belt_form(form) == "plate":
+        if y_rotary_inertia:
+            raise ValueError("y_rotary_inertia applies to the forms 'eliminated' and 'paper'; form='plate' keeps "
+                             "rho I_y exactly (y_rotary_inertia must be False)")
+        # K_y = k_y^2 A / (1 + s_y A) + N_y k_y^2, A = B_y k_y^2 - rho I_y omega^2 (S_y A / (S_y + A))
+        A = B * ky**2 - rhoI * w**2
+        K = ky**2 * A / (1.0 + s * A) + N * ky**2 + sidewall_modal_stiffness(belt, sidewall_stiffness, m=m)
+        dK = -2.0 * rhoI * w * ky**2 / (1.0 + s * A) ** 2
+        return K, np.broadcast_to(dK, np.shape(K))
     phi = N * s
     # T'_y = N_y - B_y (k_sy^2 + k_cy^2 (1 + phi_y)) with k_sy^2 = w^2 mu s_y, k_cy^2 = w^2 rho I_y / B_y
     T = N - w**2 * (B * mu * s + rhoI * (1.0 + phi))

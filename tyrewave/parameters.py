@@ -60,9 +60,9 @@ class Belt:
     shear_loss_factor: float = 0.0  #: eta_2 on S_x [-]
     tension_loss_factor: float = 0.0  #: eta_3 on N_x [-]
     bending_stiffness_y: float = 1.0  #: B_y, cross-belt bending stiffness per width [N m]
-    shear_stiffness_y: float = np.inf  #: S_y, cross-belt shear stiffness per width [N/m]
+    shear_stiffness_y: float = np.inf  #: S_y, cross-belt (y-z) transverse shear stiffness per width [N/m]; inf allowed
     tension_y: float = 0.0  #: N_y, cross-belt tension per width [N/m]
-    rotary_inertia_y: float = 0.0  #: rho I_y, cross-belt rotary inertia per width [kg]
+    rotary_inertia_y: float = 0.0  #: rho I_y, rotary inertia per area of the rotation psi_y about x [kg]
 
     def __post_init__(self):
         positive = ("bending_stiffness", "mass_per_area", "width", "radius", "bending_stiffness_y")
@@ -186,7 +186,20 @@ MEASURED_PAD_STIFFNESS = 3.16e5
 #: * cross-belt: B_y = 3.8 N m (Table 1); S_y = S_x and rho I_y = rho I_x
 #:   (the rubber and the section are the same in both directions; the paper
 #:   gives no values); N_y = N_s = 2.0e4 N/m, the sidewall tension of Table 1,
-#:   which pulls on the belt edges across the width.
+#:   which pulls on the belt edges across the width. The exact plate strip
+#:   (``form="plate"``, P1 section 4) needs S_y and rho I_y finite, and these
+#:   are the values it takes, for these reasons. rho I_y is the section's
+#:   rotary inertia for the rotation psi_y, ``int rho (z - z_n)^2 dz`` through
+#:   the thickness: it does not depend on the direction of the rotation, only on
+#:   the mass distribution and the neutral axis, which P1 puts "within the
+#:   mid-plane of the stiffening wires" (section 2.2) and Table 1 gives one I
+#:   for (P1 (40) writes I_y but "mu and density rho are unaltered"), so
+#:   rho I_y = rho I_x = 1.6e-3 kg. The transverse shear S_y is carried, as
+#:   S_x is, by "the softer shear moduli ... of the unstiffened elastomers"
+#:   (P1 section 2.2): the cords stiffen bending, not the rubber layers'
+#:   shear, and the rubber is isotropic, so S_y = S_x = 3.0e5 N/m (the 1 kHz
+#:   value, as for S_x). Where S_y = inf and rho I_y = 0 (the
+#:   :class:`Belt` defaults), the plate is the eliminated form.
 TABLE_1 = Belt(
     bending_stiffness=106.9,
     shear_stiffness=3.0e5,
