@@ -6,6 +6,8 @@ import warnings
 
 import numpy as np
 
+from .parameters import _check
+
 
 def frequency(omega, *, allow_zero=True):
     """Angular frequency as a float array; ``ValueError`` unless finite and ``>= 0`` (``> 0``).
@@ -93,13 +95,8 @@ def twist_stiffness(value):
     float
         D_xy [N m].
     """
-    try:
-        d = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"twist_stiffness must be a real number >= 0 [N m], got {value!r}") from None
-    if not np.isfinite(d) or d < 0:
-        raise ValueError(f"twist_stiffness must be finite and >= 0 [N m] (valid range [0, inf)), got {value!r}")
-    return d
+    _check("twist_stiffness", value, low_open=False)
+    return float(value)
 
 
 def position(x):

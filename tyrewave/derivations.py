@@ -804,7 +804,7 @@ def plate_mode_system(twist=False):
     Parameters
     ----------
     twist : bool, optional
-        With the twist stiffness D_xy; False by default.
+        As for :func:`plate_equations`.
 
     Returns
     -------
@@ -940,7 +940,7 @@ def plate_cut_ons(twist=False):
     Parameters
     ----------
     twist : bool, optional
-        With the twist stiffness D_xy; False by default.
+        Keep D_xy, which raises the x-rotation by ``D_xy k_y^2 / rho I_x``; False by default.
 
     Returns
     -------
