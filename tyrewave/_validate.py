@@ -6,6 +6,8 @@ import warnings
 
 import numpy as np
 
+from .parameters import _check
+
 
 def frequency(omega, *, allow_zero=True):
     """Angular frequency as a float array; ``ValueError`` unless finite and ``>= 0`` (``> 0``).
@@ -94,6 +96,23 @@ def _finite_real(value, name, quantity):
     return a
 
 
+def twist_stiffness(value):
+    """Twist stiffness per width of the plate strip: a finite real number ``>= 0`` (``ValueError`` otherwise).
+
+    Parameters
+    ----------
+    value : float
+        D_xy [N m] (:func:`tyrewave.crossbelt.plate_wavenumbers`; not in the papers).
+
+    Returns
+    -------
+    float
+        D_xy [N m].
+    """
+    _check("twist_stiffness", value, low_open=False)
+    return float(value)
+
+
 def position(x):
     """Distance along the belt: finite real numbers (``ValueError`` otherwise).
 
@@ -128,12 +147,13 @@ def wavenumber(k, *, name="kx"):
     return _finite_real(k, name, "wavenumbers along the belt [rad/m]")
 
 
-#: The belt's dispersion forms: the foundation carried through the elimination of the rotation, or P1's.
-BELT_FORMS = ("eliminated", "paper")
+#: The belt's dispersion forms: the foundation carried through the elimination of the rotation, P1's, or the
+#: exact orthotropic Mindlin plate strip.
+BELT_FORMS = ("eliminated", "paper", "plate")
 
 
 def belt_form(form):
-    """The belt's dispersion form, ``"eliminated"`` or ``"paper"``; ``"exact"``, its old name, warns.
+    """The belt's dispersion form, ``"eliminated"``, ``"paper"`` or ``"plate"``; ``"exact"``, an old name, warns.
 
     ``"exact"`` named the one-dimensional elimination of P1 (3)-(7) with the foundation of (9);
     for a cross-belt mode m > 0 that is not the exact plate, so it was renamed (tyrewave 0.2;
@@ -141,14 +161,14 @@ def belt_form(form):
 
     Parameters
     ----------
-    form : {"eliminated", "paper", "exact"}
+    form : {"eliminated", "paper", "plate", "exact"}
         The form (see :func:`tyrewave.belt.dispersion_coefficients`); anything else raises a
         ValueError.
 
     Returns
     -------
     str
-        ``"eliminated"`` or ``"paper"`` (``"exact"`` becomes ``"eliminated"`` with a
+        ``"eliminated"``, ``"paper"`` or ``"plate"`` (``"exact"`` becomes ``"eliminated"`` with a
         DeprecationWarning).
     """
     if form == "exact":
