@@ -27,7 +27,7 @@ COVERED = [
     "tyrewave.sidewall", "tyrewave.coupled", "tyrewave.belt", "tyrewave.crossbelt", "tyrewave.foundation",
     "tyrewave.conventions", "tyrewave.parameters", "tyrewave.measurement", "tyrewave.derivations",
     "tyrewave.audit", "tyrewave.report", "tyrewave.analysis", "tyrewave._validate", "tyrewave.figures",
-    "tyrewave.widgets",
+    "tyrewave.widgets", "tyrewave.safe",
 ]
 
 #: Modules not yet covered (public functions with a Parameters section, as of issue 12: claims 0 of 4).

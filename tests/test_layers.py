@@ -10,7 +10,7 @@ import pytest
 import tyrewave
 
 PHYSICS = ["conventions", "parameters", "foundation", "analysis", "belt", "crossbelt", "measurement", "sidewall",
-           "coupled", "claims", "errata"]
+           "coupled", "claims", "errata", "safe"]
 
 #: The only modules that may import plotting or display: the renderer, the widgets and the command line.
 PRESENTATION = {"figures.render", "widgets", "__main__"}
