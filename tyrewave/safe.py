@@ -116,6 +116,7 @@ from . import _validate
 from .belt import _quadratic_roots
 from .conventions import complex_modulus, outgoing_root
 from .foundation import belt_moduli, cross_moduli
+from .parameters import _check
 
 __all__ = ["EDGES", "SafeWaves", "CutOns", "mesh", "wavenumbers", "waves", "cut_on_frequencies"]
 
@@ -191,13 +192,8 @@ def _elements(elements):
 
 
 def _twist(twist_stiffness):
-    try:
-        d = float(twist_stiffness)
-    except (TypeError, ValueError):
-        raise ValueError(f"twist_stiffness must be a real number in [0, inf) N m, got {twist_stiffness!r}") from None
-    if not np.isfinite(d) or d < 0:
-        raise ValueError(f"twist_stiffness must be finite and >= 0 (valid range [0, inf) N m), got {twist_stiffness!r}")
-    return d
+    _check("twist_stiffness", twist_stiffness, low_open=False)  # D_xy [N m], finite and >= 0
+    return float(twist_stiffness)
 
 
 def _edges(edges):
