@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 from numpy.testing import assert_allclose
 
-from tyrewave import TABLE_1, belt, safe
+from tyrewave import TABLE_1, belt, crossbelt, safe
 from tyrewave.conventions import complex_modulus, outgoing_root
 
 LOSSLESS = TABLE_1.lossless()
@@ -299,3 +299,159 @@ def test_safe_converges_to_the_package_plate_strip(m, twist):
                                 for i in range(w.size)]))
     assert np.all(errors[1] < 2e-2)
     assert np.all(errors[1] < errors[0] / 3)  # order 2: halving the element halves the error twice
+
+
+# -- the forced response: the residue sum over the outgoing roots ------------------------------------------------
+
+def _biorthogonality(b, edges, twist, E=10, f=900.0):
+    """``l_j^T Q z_k`` over every pair of roots, with ``l_j = (W_j, k_j^2 V_j, Psi_y,j)`` built from the right
+    eigenvector ``z_j = (W_j, R_j, Psi_y,j)`` as the module docstring derives it (``psi_x = -i k V``,
+    ``R = S_x (W - V)``)."""
+    wv = safe.waves(2 * np.pi * f, b, elements=E, edges=edges, twist_stiffness=twist)
+    _, M, _, G, Mr = safe.mesh(b, elements=E)
+    Bx = complex_modulus(b.bending_stiffness, b.bending_loss_factor)
+    Sx = complex_modulus(b.shear_stiffness, b.shear_loss_factor)
+    Nx = complex_modulus(b.tension, b.tension_loss_factor)
+    D = complex_modulus(twist, b.bending_loss_factor)
+    W, Py, k = wv.w.T, wv.psi_y.T, wv.k
+    V = wv.psi_x.T / (-1j * k)
+    R = Sx * (W - V)
+    lam = k**2
+    return (Nx * W.T @ M @ W + W.T @ M @ R + lam[:, None] * Bx * V.T @ M @ V
+            + D * Py.T @ (G.T @ V + Mr @ Py))
+
+
+@pytest.mark.parametrize("edges, twist", [("guided", 0.0), ("free", 0.0), (("pinned", 2e6), 0.0), ("free", 5.0),
+                                          ("guided", 5.0)])
+def test_left_eigenvectors_follow_from_the_right_ones(edges, twist):
+    """The pencil is diag(1, 1/lambda, 1) times a symmetric one: l_j = (W_j, lambda_j V_j, Psi_y,j) is the left
+    eigenvector, so ``l_j^T Q z_k = 0`` for every pair of distinct roots (biorthogonality) and the diagonal,
+    the normalisation d_j of the residue sum, is not."""
+    d = _biorthogonality(TABLE_1, edges, twist)
+    diag = np.abs(np.diag(d))
+    off = np.abs(d - np.diag(np.diag(d))) / np.sqrt(np.outer(diag, diag))
+    assert np.all(diag > 0)
+    assert off.max() < 1e-8
+
+
+@pytest.mark.parametrize("omega", [2 * np.pi * 300.0, 2 * np.pi * np.linspace(10, 3e3, 4), 2 * np.pi * np.ones((2, 3))])
+def test_forced_response_shape_contract(omega):
+    assert np.shape(safe.point_mobility(omega, TABLE_1, elements=8)) == np.shape(omega)
+    assert np.shape(safe.line_mobility(omega, TABLE_1, 0.1, elements=8)) == np.shape(omega)
+    y = np.linspace(-TABLE_1.width / 2, TABLE_1.width / 2, 5)
+    assert safe.point_mobility(2 * np.pi * 500.0, TABLE_1, y=y, elements=8).shape == y.shape
+    x = np.array([[0.0], [0.1]])
+    assert safe.line_mobility(2 * np.pi * np.array([100.0, 900.0, 2e3]), TABLE_1, x, elements=8).shape == (2, 3)
+
+
+@pytest.mark.parametrize("b", [TABLE_1, replace(TABLE_1, shear_stiffness=np.inf, shear_stiffness_y=np.inf,
+                                                rotary_inertia_y=0.0)], ids=["table-1", "rigid-shear"])
+def test_line_force_under_guided_edges_is_the_one_dimensional_belt(b):
+    """A uniform line force loads only m = 0 (uniform w, held exactly by linear elements): P1 (34), the belt's
+    input and transfer mobility (form="eliminated", the plate at m = 0), at every y, to round-off."""
+    w = 2 * np.pi * np.geomspace(20, 1e4, 12)
+    assert_allclose(safe.line_mobility(w, b, elements=10), belt.input_mobility(w, b), rtol=1e-9)
+    for x, y in ((0.05, 0.0), (0.4, 0.07), (1.5, -b.width / 2)):
+        assert_allclose(safe.line_mobility(w, b, x, y=y, elements=10), belt.transfer_mobility(w, b, x), rtol=1e-9)
+
+
+@pytest.mark.parametrize("x", [0.02, 0.1])
+def test_point_force_is_the_plate_strips_modal_sum(x):
+    """Under guided edges P1's modal sum (47)-(49) with the plate strip's modes (crossbelt.point_mobility,
+    form="plate", 80 modes: at x != 0 the terms fall off as exp(-k_y x)) is the SAFE point mobility on the
+    midline, to the mesh's accuracy: its error at 80 elements is below half the 40-to-80 difference (an h^2
+    method's error is a third of it) and falls at order 2."""
+    w = 2 * np.pi * np.geomspace(30, 3e3, 9)
+    ref = crossbelt.point_mobility(w, TABLE_1, x, form="plate", m_max=80)
+    Y40, Y80 = (safe.point_mobility(w, TABLE_1, x, elements=E) for E in (40, 80))
+    assert np.all(np.abs(Y80 - ref) <= 0.5 * np.abs(Y80 - Y40) + 1e-9 * np.abs(ref))
+    assert np.all(np.abs(Y80 - ref) <= np.abs(Y40 - ref) / 2.5 + 1e-9 * np.abs(ref))  # 4 asymptotically
+    assert np.all(np.abs(Y80 - ref) < 2e-2 * np.abs(ref).max())
+
+
+@pytest.mark.parametrize("edges, twist", [("guided", 0.0), ("free", 0.0), ((3e5, "clamped"), 0.0), ("free", 5.0),
+                                          (1e6, 2.0)])
+def test_reciprocity(edges, twist):
+    """Force at (0, y0), response at (x, y) equals force at (0, y), response at (x, y0)."""
+    w = 2 * np.pi * np.array([150.0, 1200.0, 4000.0])
+    a = safe.point_mobility(w, TABLE_1, 0.07, y=0.061, y0=-0.023, elements=12, edges=edges, twist_stiffness=twist)
+    b = safe.point_mobility(w, TABLE_1, 0.07, y=-0.023, y0=0.061, elements=12, edges=edges, twist_stiffness=twist)
+    assert_allclose(a, b, rtol=1e-9)
+    assert np.all(np.abs(a) > 0)
+
+
+@settings(max_examples=20, deadline=None)
+@given(f=st.floats(5.0, 1e4), y0=st.floats(-0.08, 0.08), loss=st.floats(0.01, 0.3), twist=st.sampled_from([0.0, 3.0]),
+       edges=st.sampled_from(["guided", "free", "pinned", 1e6, ("clamped", "free")]))
+def test_input_mobility_is_passive(f, y0, loss, twist, edges):
+    """With damping power flows in at the drive point: Re Y >= 0, for a point and for a line force."""
+    b = replace(TABLE_1, bending_loss_factor=loss, shear_loss_factor=loss, tension_loss_factor=loss)
+    w = 2 * np.pi * f
+    Y = safe.point_mobility(w, b, y=y0, y0=y0, elements=8, edges=edges, twist_stiffness=twist)
+    assert Y.real >= 0
+    # a line force's power, int Re(w_dot) f dy, is the width average of Re Y_line
+    y = np.linspace(-b.width / 2, b.width / 2, 9)
+    Yl = safe.line_mobility(w, b, y=y, elements=8, edges=edges, twist_stiffness=twist)
+    assert np.trapezoid(Yl.real, y) >= 0
+
+
+def test_the_sum_converges_with_elements():
+    """The belt held by sidewall springs: a line force now loads every even cross-section mode. The input
+    mobility's differences between meshes 20, 40, 80, 160 fall at order 2; so does the point transfer
+    mobility (x = 0.05 m) to a force on the edge. (Near 4 kHz the mesh is pre-asymptotic below 160 elements.)"""
+    w = 2 * np.pi * np.array([300.0, 1500.0])
+    meshes = (20, 40, 80, 160)
+    line = np.array([safe.line_mobility(w, TABLE_1, edges=2e6, elements=E) for E in meshes])
+    point = np.array([safe.point_mobility(w, TABLE_1, 0.05, y0=TABLE_1.width / 2, edges=2e6, elements=E)
+                      for E in meshes])
+    for Y in (line, point):
+        diff = np.abs(np.diff(Y, axis=0))
+        order = np.log2(diff[:-1] / diff[1:])
+        assert np.all((order > 1.7) & (order < 2.6)), order
+
+
+def test_the_drive_point_of_the_mindlin_strip_grows_logarithmically():
+    """A point force on a plate with shear flexibility: mode m's term falls as i omega / (m pi sqrt(S'_x S'_y)),
+    S'_x = S_x + N_x, S'_y = S_y + N_y (the x-belt on the foundation K_y -> S'_y k_y^2), so doubling the modes
+    (P1's sum, crossbelt form="plate") or halving the element (SAFE) adds i omega ln 2 / (2 pi sqrt(S'_x S'_y)):
+    the drive-point mobility grows as the log of the mesh. A belt rigid in shear (Kirchhoff) converges there."""
+    b = TABLE_1
+    w = 2 * np.pi * 1000.0
+    Sx = complex_modulus(b.shear_stiffness, b.shear_loss_factor) + b.tension
+    Sy = complex_modulus(b.shear_stiffness_y, b.shear_loss_factor) + b.tension_y
+    step = 1j * w * np.log(2) / (2 * np.pi * np.sqrt(Sx * Sy))
+    sums = np.array([crossbelt.point_mobility(w, b, form="plate", m_max=M, tail=False) for M in (40, 80, 160)])
+    d = np.diff(sums)
+    assert_allclose(d, step, rtol=2e-2)
+    assert abs(d[1] - step) < 0.1 * abs(d[0] - step)  # the terms tend to their asymptote as 1 / m^2
+    Y = np.array([safe.point_mobility(w, b, elements=E) for E in (80, 160, 320)])
+    assert_allclose(np.diff(Y), step, rtol=0.06)
+    assert abs(Y[2] - Y[1] - step) < 0.5 * abs(Y[1] - Y[0] - step)
+    kirchhoff = replace(b, shear_stiffness=np.inf, shear_stiffness_y=np.inf, rotary_inertia_y=0.0)
+    Yk = np.array([safe.point_mobility(w, kirchhoff, elements=E) for E in (20, 40, 80, 160)])
+    dk = np.abs(np.diff(Yk))
+    assert np.all(dk[1:] < 0.5 * dk[:-1])
+
+
+def test_a_stiff_edge_spring_tends_to_the_pinned_edge_in_the_response():
+    w = 2 * np.pi * np.array([200.0, 1100.0])
+    pinned = safe.line_mobility(w, TABLE_1, 0.05, y=0.03, edges="pinned", elements=12)
+    gaps = [np.max(np.abs(safe.line_mobility(w, TABLE_1, 0.05, y=0.03, edges=ks, elements=12) / pinned - 1))
+            for ks in (1e9, 1e11, 1e13)]
+    assert gaps[1] < 0.02 * gaps[0] and gaps[2] < 0.02 * gaps[1] and gaps[2] < 1e-6
+
+
+@pytest.mark.parametrize("call, name", [
+    (lambda: safe.point_mobility(0.0, TABLE_1), "omega"),
+    (lambda: safe.line_mobility(-1.0, TABLE_1), "omega"),
+    (lambda: safe.point_mobility(100.0, TABLE_1, y=0.2), "y"),
+    (lambda: safe.point_mobility(100.0, TABLE_1, y0=-0.09), "y0"),
+    (lambda: safe.point_mobility(100.0, TABLE_1, y0=[0.0, 0.01]), "y0"),
+    (lambda: safe.point_mobility(100.0, TABLE_1, np.nan), "x"),
+    (lambda: safe.line_mobility(100.0, TABLE_1, elements=1), "elements"),
+    (lambda: safe.line_mobility(100.0, TABLE_1, edges="sliding"), "edges"),
+    (lambda: safe.point_mobility(100.0, TABLE_1, twist_stiffness=-1.0), "twist_stiffness"),
+])
+def test_forced_response_bad_input_names_the_parameter(call, name):
+    with pytest.raises(ValueError, match=name):
+        call()

@@ -88,6 +88,53 @@ with ``K = kappa_j``. For P1's mode m under the default edges ``kappa_j`` tends 
 ``K_y(omega)`` as the mesh is refined. This is how :func:`wavenumbers` solves ``D_xy = 0``; a
 positive twist couples the modes and takes the full pencil.
 
+The forced response
+-------------------
+A harmonic force per unit area ``f(y) delta(x)`` on w. With ``u(x) = (1 / 2 pi) int U(k) exp(-i k x) dk``
+the discretised equations of the pencil above read ``[A(omega) + k^2 Q] Z(k) = F``, F the nodal forces
+on the w rows (the psi_x row was divided by ``-i k`` and carries no load; ``A = P_0 + omega^2 P_2 + K_s E``).
+A simple eigenvalue ``lambda_j`` with right and left eigenvectors, ``(A + lambda_j Q) z_j = 0`` and
+``l_j^T (A + lambda_j Q) = 0``, contributes the pole
+
+.. math::
+
+    [A + \lambda Q]^{-1} = \sum_j \frac{z_j\,l_j^T}{(\lambda - \lambda_j)\,l_j^T Q z_j} + E,
+
+E the part of the pencil's infinite eigenvalues, a constant in lambda with no W-W block (the w response
+to a force vanishes as ``k -> oo``: as ``1 / ((S_x + N_x) k^2)``, or ``1 / (B_x k^4)`` rigid in shear).
+The inverse transform of ``1 / (k^2 - k_j^2)`` is closed in the half plane where ``exp(-i k x)`` decays,
+``Im k < 0`` for ``x > 0``: its one pole there is the outgoing root ``k_j`` (``Im k_j <= 0``; on the real
+axis, ``Re k_j > 0``, the limit of a vanishing loss), with residue ``exp(-i k_j x) / (2 k_j)``, so that
+
+.. math::
+
+    u(x) = \frac{-i}{2}\sum_j \frac{z_j\,(l_j^T F)}{k_j\,l_j^T Q z_j}\,e^{-i k_j |x|}, \qquad
+    \frac{\dot w(x, y)}{F_0} = \sum_j \frac{\omega}{2 k_j d_j}\,W_j(y)\,W_j(y_0)\,e^{-i k_j |x|}
+
+for a point force ``F_0`` at ``(0, y_0)``, the consistent nodal load ``F = N(y_0)^T F_0`` and ``W_j(y) =
+N(y) W_j`` (``|x|``: the strip is symmetric in x). The left eigenvectors follow from the right ones: the
+pencil is ``A + lambda Q = diag(1, 1/lambda, 1) D(lambda) C`` with ``C`` the change ``(W, R, Psi_y) -> (W,
+V, Psi_y)``, ``V = W - s_x R``, and ``D(lambda)`` the dynamic stiffness in ``(W, V, Psi_y)`` with the psi_x
+row multiplied by ``+i k`` (``psi_x = -i k V``), which is symmetric (its k-odd terms, the antisymmetric
+``w_x psi_x`` coupling, become ``-k^2 S_x M`` in both places). Its left null vector is its right one,
+``C z_j``, so ``l_j = (W_j, lambda_j V_j, Psi_{y,j})``, and only ``W_j`` meets F. The normalisation is
+
+.. math::
+
+    d_j = l_j^T Q z_j = N_x W_j^T M W_j + W_j^T M R_j + \lambda_j B_x V_j^T M V_j
+          + D_{xy}\,\Psi_{y,j}^T (G^T V_j + M_r \Psi_{y,j}),
+
+which is also ``(C z_j)^T D'(lambda_j) (C z_j)`` after the psi_x equation: the sum is reciprocal, symmetric
+in y and y_0. Without twist each cross-section mode ``phi_j`` is a Timoshenko belt on the foundation
+kappa_j, ``d_j`` is ``phi_j^T M phi_j`` times the 1-D belt's ``2 (S_x + N_x)(k_1^2 - k_2^2) / (...)``, and
+the sum is the modal sum of P1 (47) with the 1-D line-force mobility P1 (34) per mode. A line force
+uniform across the width, f per unit width, loads ``F = f int N^T dy = f M 1``.
+
+At a drive point (x = 0, y = y_0) of a Mindlin plate the sum diverges slowly with the mesh: a point
+force on a plate with shear flexibility has a logarithmic displacement singularity, the terms of mode
+m falling as ``1 / (m sqrt(S_x S_y))``, not as ``1 / m^2``. Away from the force (``x != 0``) every
+evanescent term decays as ``exp(-|Im k_j| |x|)`` and the sum converges as the mesh is refined.
+
 Edges
 -----
 Each edge, ``y = -b/2`` then ``y = +b/2``, is one of
@@ -118,7 +165,8 @@ from .conventions import complex_modulus, outgoing_root
 from .foundation import belt_moduli, cross_moduli
 from .parameters import _check
 
-__all__ = ["EDGES", "SafeWaves", "CutOns", "mesh", "wavenumbers", "waves", "cut_on_frequencies"]
+__all__ = ["EDGES", "SafeWaves", "CutOns", "mesh", "wavenumbers", "waves", "point_mobility", "line_mobility",
+           "cut_on_frequencies"]
 
 #: The named edge conditions; a number or a callable is a sidewall spring on w.
 EDGES = ("guided", "free", "pinned", "clamped")
@@ -365,14 +413,14 @@ def _separated(w, belt, mats, springs, rigid_y, T, vectors):
     c = dyn * (1.0 - s * w2 * rhoI) / B
     lam = np.concatenate(_quadratic_roots(a, b, c), axis=-1)
     if not vectors:
-        return lam, None, None, None
+        return lam, None, None, None, None
     uv = T @ phi  # (F, 2n, r): W and Psi_y of each cross-section mode
     uv = np.concatenate([uv, uv], axis=-1)
     g = B * lam - w2 * rhoI  # the psi_x equation: v = w / (1 + s_x g)
     W, Psy = uv[:, :n, :], uv[:, n:, :]
     with np.errstate(divide="ignore", invalid="ignore"):
         V = W / (1.0 + s * g)[:, None, :]
-    return lam, W, V, Psy
+    return lam, W, V, g[:, None, :] * V, Psy  # R = S_x (W - V) = g V
 
 
 def _embed(T, n):
@@ -408,25 +456,25 @@ def _coupled(w, belt, mats, springs, rigid_y, T, D, vectors):
     Tf = _embed(T, n)
     lam, x = _finite_eigs(Tf.T @ P @ Tf, _coefficients(w, springs), Tf.T @ Q @ Tf, vectors, qz=rigid_y)
     if not vectors:
-        return lam, None, None, None
+        return lam, None, None, None, None
     u = Tf @ x
     W, R, Psy = u[:, W_, :], u[:, R_, :] * c, u[:, S_, :]
-    return lam, W, W - s * R, Psy
+    return lam, W, W - s * R, R, Psy
 
 
 def _solve(omega, belt, elements, edges, twist_stiffness, vectors=True):
     w, D, edges, mats, rigid_y, T = _setup(omega, belt, elements, edges, twist_stiffness)
     springs = _springs(edges, w)
     if D == 0:
-        lam, W, V, Psy = _separated(w, belt, mats, springs, rigid_y, T, vectors)
+        lam, W, V, R, Psy = _separated(w, belt, mats, springs, rigid_y, T, vectors)
     else:
-        lam, W, V, Psy = _coupled(w, belt, mats, springs, rigid_y, T, D, vectors)
+        lam, W, V, R, Psy = _coupled(w, belt, mats, springs, rigid_y, T, D, vectors)
     order = np.argsort(-lam.real, axis=-1, kind="stable")
     k = outgoing_root(np.sqrt(np.take_along_axis(lam, order, axis=-1)))
     if not vectors:
-        return w, mats[0], k, None, None, None
-    W, V, Psy = (np.take_along_axis(f, order[:, None, :], axis=-1) for f in (W, V, Psy))
-    return w, mats[0], k, W, V, Psy
+        return w, mats[0], k, None, None, None, None
+    W, V, R, Psy = (np.take_along_axis(f, order[:, None, :], axis=-1) for f in (W, V, R, Psy))
+    return w, mats[0], k, W, V, R, Psy
 
 
 def wavenumbers(omega, belt, *, elements=40, edges=DEFAULT_EDGES, twist_stiffness=0.0):
@@ -500,11 +548,141 @@ def waves(omega, belt, *, elements=40, edges=DEFAULT_EDGES, twist_stiffness=0.0)
         ``omega.shape + (n, elements + 1)``, wave j along axis -2, scaled so that the largest of
         ``|w|``, ``|b psi_x / 2|``, ``|b psi_y / 2|`` over the nodes is 1 and real.
     """
-    w, y, k, W, V, Psy = _solve(omega, belt, elements, edges, twist_stiffness)
+    w, y, k, W, V, _, Psy = _solve(omega, belt, elements, edges, twist_stiffness)
     Px = -1j * k[:, None, :] * V
     W, Px, Psy = _normalise(W, Px, Psy, belt.width)
     shape = w.shape + k.shape[-1:]
     return SafeWaves(k.reshape(shape), y, *(np.swapaxes(f, -1, -2).reshape(shape + y.shape) for f in (W, Px, Psy)))
+
+
+def _across(y, belt, name):
+    """Positions across the width [m] as a float array; ``ValueError`` outside ``[-b/2, b/2]``."""
+    try:
+        y = np.asarray(y, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be positions across the belt [m], got {y!r}") from None
+    if np.any(~np.isfinite(y)) or np.any(np.abs(y) > belt.width / 2 * (1 + 1e-12)):
+        raise ValueError(f"{name} must lie across the belt, in [-b/2, b/2] = [{-belt.width / 2}, {belt.width / 2}] m,"
+                         f" got {y!r}")
+    return np.clip(y, -belt.width / 2, belt.width / 2)
+
+
+def _interpolation(y, belt, elements):
+    """The linear shape functions at y: the element's first node i and the weights of nodes i and i + 1."""
+    t = (y + belt.width / 2) / (belt.width / elements)
+    i = np.clip(np.floor(t).astype(int), 0, elements - 1)
+    return i, t - i
+
+
+def _forced(omega, belt, x, y, load, elements, edges, twist_stiffness):
+    """The residue sum of the module docstring: ``w_dot(x, y)`` for the nodal loads ``load(M, ...)`` [N], per
+    frequency ``(F, n)``, of a unit force."""
+    w = _validate.frequency(omega, allow_zero=False)
+    xx = np.abs(_validate.position(x))
+    y = _across(y, belt, "y")
+    _, _, k, W, V, R, Psy = _solve(w, belt, elements, edges, twist_stiffness)
+    _, M, _, G, Mr = mesh(belt, elements=elements)
+    B, _, N = belt_moduli(belt)
+    Dc = complex_modulus(_twist(twist_stiffness), belt.bending_loss_factor)
+    lam = k**2
+    MW, MV = M @ W, M @ V
+    d = (N * np.einsum("fir,fir->fr", W, MW) + np.einsum("fir,fir->fr", R, MW)
+         + lam * B * np.einsum("fir,fir->fr", V, MV))
+    if Dc != 0:
+        d = d + Dc * np.einsum("fir,fir->fr", Psy, np.swapaxes(G, 0, 1) @ V + Mr @ Psy)
+    wf = w.reshape(-1, 1)
+    amplitude = wf * np.einsum("fir,fi->fr", W, load(M, W.shape[0])) / (2 * k * d)  # (F, r)
+    shape = np.broadcast(w, xx, y).shape
+    f = np.broadcast_to(np.arange(w.size).reshape(w.shape), shape)
+    i, t = _interpolation(np.broadcast_to(y, shape), belt, M.shape[0] - 1)
+    Wy = (1 - t)[..., None] * W[f, i, :] + t[..., None] * W[f, i + 1, :]  # N(y) W_j, shape + (r,)
+    phase = np.exp(-1j * k[f] * np.broadcast_to(xx, shape)[..., None])
+    return np.sum(amplitude[f] * Wy * phase, axis=-1)
+
+
+def point_mobility(omega, belt, x=0.0, *, y=0.0, y0=0.0, elements=40, edges=DEFAULT_EDGES, twist_stiffness=0.0):
+    r"""Velocity at (x, y) per harmonic point force at (0, y0) on the strip (SAFE), by the residue sum.
+
+    .. math::
+
+        \frac{\dot w(x, y)}{F_0} = \sum_j \frac{\omega}{2 k_j d_j}\,W_j(y)\,W_j(y_0)\,e^{-i k_j |x|}
+
+    over every outgoing root k_j of :func:`wavenumbers` (``Im k_j <= 0``), W_j the w part of its
+    eigenvector, d_j its normalisation with the left eigenvector (module docstring, "The forced
+    response"). Under the default guided edges it is P1's modal sum (47)-(49) for the plate strip,
+    :func:`tyrewave.crossbelt.point_mobility` with ``form="plate"``, with every mode the mesh holds.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], finite and ``> 0``.
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`), as for :func:`wavenumbers`.
+    x : array_like, optional
+        Distance along the belt from the force [m], finite, broadcastable with omega; 0 by default.
+    y : array_like, optional
+        Position of the response across the width [m], in ``[-b/2, b/2]``, broadcastable with omega and
+        x; 0 (the midline) by default.
+    y0 : float, optional
+        Position of the force across the width [m], in ``[-b/2, b/2]``; 0 by default.
+    elements, edges, twist_stiffness
+        As for :func:`wavenumbers` (elements an integer ``>= 2``, twist_stiffness [N m] ``>= 0``).
+
+    Returns
+    -------
+    ndarray of complex, the broadcast shape of omega, x and y
+        ``w_dot(x, y) / F_0`` [m/(N s)] under ``exp(+i omega t)``; reciprocal (y and y0 exchange);
+        ``Re >= 0`` at the drive point of a damped strip. At the drive point of a Mindlin plate it
+        grows slowly (logarithmically) with the mesh (module docstring).
+    """
+    y0 = _across(y0, belt, "y0")
+    if y0.ndim:
+        raise ValueError(f"y0 must be one position across the belt [m], got an array of shape {y0.shape}")
+    i0, t0 = _interpolation(y0, belt, _elements(elements))
+
+    def load(M, n_f):
+        F = np.zeros((n_f, M.shape[0]))
+        F[:, i0], F[:, i0 + 1] = 1 - t0, t0
+        return F
+    return _forced(omega, belt, x, y, load, elements, edges, twist_stiffness)
+
+
+def line_mobility(omega, belt, x=0.0, *, y=0.0, elements=40, edges=DEFAULT_EDGES, twist_stiffness=0.0):
+    r"""Velocity at (x, y) per line force per width, uniform across the width at x = 0 (SAFE).
+
+    The residue sum of :func:`point_mobility` with the load ``F = f int N^T dy = f M 1`` of a line force f
+    per unit width:
+
+    .. math::
+
+        \frac{\dot w(x, y)}{f} = \sum_j \frac{\omega}{2 k_j d_j}\,W_j(y)\,\Big(\int W_j\,dy\Big)\,e^{-i k_j |x|}
+
+    Under the default guided edges only the uniform mode (m = 0) is loaded, and this is the one-dimensional
+    belt's P1 (34), :func:`tyrewave.belt.transfer_mobility`, to round-off (the linear elements hold a uniform
+    w exactly).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], finite and ``> 0``.
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`), as for :func:`wavenumbers`.
+    x : array_like, optional
+        Distance along the belt from the line force [m], finite, broadcastable with omega; 0 by default.
+    y : array_like, optional
+        Position across the width [m], in ``[-b/2, b/2]``, broadcastable with omega and x; 0 by default.
+    elements, edges, twist_stiffness
+        As for :func:`wavenumbers`.
+
+    Returns
+    -------
+    ndarray of complex, the broadcast shape of omega, x and y
+        ``w_dot(x, y) / f`` [m s^-1 / (N m^-1)] under ``exp(+i omega t)``, as
+        :func:`tyrewave.belt.input_mobility` (x = 0) and :func:`tyrewave.belt.transfer_mobility`.
+    """
+    def load(M, n_f):
+        return np.broadcast_to(M.sum(axis=1), (n_f, M.shape[0]))
+    return _forced(omega, belt, x, y, load, elements, edges, twist_stiffness)
 
 
 def _k0_problem(belt, mats, rigid_y, T, D):
