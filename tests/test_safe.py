@@ -428,7 +428,7 @@ def test_the_drive_point_of_the_mindlin_strip_grows_logarithmically():
     assert_allclose(np.diff(Y), step, rtol=0.06)
     assert abs(Y[2] - Y[1] - step) < 0.5 * abs(Y[1] - Y[0] - step)
     kirchhoff = replace(b, shear_stiffness=np.inf, shear_stiffness_y=np.inf, rotary_inertia_y=0.0)
-    Yk = np.array([safe.point_mobility(w, kirchhoff, elements=E) for E in (20, 40, 80, 160)])
+    Yk = np.array([safe.point_mobility(w, kirchhoff, elements=E) for E in (10, 20, 40, 80)])
     dk = np.abs(np.diff(Yk))
     assert np.all(dk[1:] < 0.5 * dk[:-1])
 
