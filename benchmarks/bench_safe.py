@@ -47,6 +47,18 @@ def main():
     print(f"  safe.wavenumbers, S_y = inf (QZ per frequency)        {t_r:7.3f} s")
     print(f"  safe.wavenumbers, twist 1 N m (full pencil, batched)  {t_t:7.3f} s")
     print(f"  scipy.linalg.eig of a {3 * 41}x{3 * 41} pencil per frequency     {t_q:7.3f} s")
+    few = OMEGA[::2]
+    t_p = best(lambda: safe.point_mobility(OMEGA, TABLE_1, 0.05, y0=TABLE_1.width / 2))
+    t_l = best(lambda: safe.line_mobility(OMEGA, TABLE_1, edges=2e6))
+    t_pt = best(lambda: safe.point_mobility(OMEGA, TABLE_1, twist_stiffness=1.0))
+    t_200 = best(lambda: safe.point_mobility(few, TABLE_1))
+    t_20 = best(lambda: safe.point_mobility(few, TABLE_1, elements=20))
+    print("forced response (residue sum over every outgoing root):")
+    print(f"  safe.point_mobility, 400 frequencies, 40 elements     {t_p:7.3f} s")
+    print(f"  safe.line_mobility, 400 frequencies, sidewall springs {t_l:7.3f} s")
+    print(f"  safe.point_mobility, twist 1 N m (full pencil)        {t_pt:7.3f} s")
+    print(f"  safe.point_mobility, 200 frequencies, 40 elements     {t_200 * 1e3:7.1f} ms")
+    print(f"  safe.point_mobility, 200 frequencies, 20 elements     {t_20 * 1e3:7.1f} ms")
 
 
 if __name__ == "__main__":
