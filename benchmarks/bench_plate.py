@@ -6,14 +6,16 @@ bench_belt.py, and the three-root-pair form with twist (companion eigenvalues). 
 the one-dimensional forms ("eliminated", the default, and "paper", P1 (44)) are from the plate over
 10 Hz - 10 kHz for m = 2, 4, 6: the largest relative difference of the wavenumbers (the two roots
 matched to the plate's, so that a label swap is not counted) and of the modal input mobility, as
-an RMS and a maximum over the band and over four sub-bands.
+an RMS and a maximum over the band and over four sub-bands. Last, the plate explorer's update
+(:class:`tyrewave.widgets.PlateExplorer`: recompute the spec and the status line, redraw, encode the PNG),
+which must stay well under 100 ms.
 """
 
 import timeit
 
 import numpy as np
 
-from tyrewave import TABLE_1, belt, crossbelt
+from tyrewave import TABLE_1, belt, crossbelt, widgets
 
 F = np.geomspace(10, 1e4, 2000)
 OMEGA = 2 * np.pi * F
@@ -65,6 +67,23 @@ def reach():
             print(f"m = {m} {form:10s} " + " | ".join(cells))
 
 
+def explorer():
+    ex = widgets.plate_explorer()
+    t_re = best(ex.recompute, 20)
+    for name, values in (("m", np.arange(10_000) % 9), ("twist", np.arange(10_000) % 41 * 0.5),
+                         ("shear_y", np.geomspace(3e4, 3e7, 10_000))):
+        it = iter(values)
+        control = ex.controls[name]
+
+        def move(it=it, control=control):
+            control.value = type(control.value)(next(it))
+
+        t_up = best(move, 20)
+        print(f"plate explorer, moving {name}: recompute + redraw + PNG {t_up * 1e3:.1f} ms")
+    print(f"plate explorer: recompute {t_re * 1e3:.2f} ms")
+
+
 if __name__ == "__main__":
     speed()
     reach()
+    explorer()

@@ -170,3 +170,45 @@ def test_sidewall_explorer_thickness_and_modulus_move_the_bending_stiffness():
     assert f"{sw.arc_bending_stiffness(t, s).real:.3g}" in ex.status.value
     with pytest.raises(ValueError, match="thickness"):
         plate_bending_stiffness(6.7e7, 0.0)
+
+
+def test_plate_explorer_draws_the_plate_strips_roots():
+    """m, N_y, S_y and D_xy reach crossbelt.plate_wavenumbers; the status line lists its cut-ons with their kinds."""
+    from tyrewave import crossbelt
+
+    ex = widgets.plate_explorer()
+    ex.controls["m"].value = 4
+    ex.controls["tension_y_kN"].value = 30.0
+    ex.controls["shear_y"].value = 1e6
+    ex.controls["twist"].value = 5.0
+    b = replace(TABLE_1, tension_y=3e4, shear_stiffness_y=1e6)
+    k = crossbelt.plate_wavenumbers(2 * np.pi * ex.f, b, m=4, twist_stiffness=5.0)
+    for line, root in zip(ex.lines, (0, 1), strict=True):
+        assert_allclose(line.get_ydata(), np.abs(k[:, root].real), rtol=1e-12)
+    cut_ons = crossbelt.cut_on_frequencies(b, m=4, form="plate", twist_stiffness=5.0, f_max=ex.f[-1])
+    assert len(cut_ons) == 3
+    for c in cut_ons:
+        assert f"{c.frequency:.0f} Hz ({c.kind})" in ex.status.value
+    # the twist stiffens the x-rotation cut-on, sqrt((S_x + D_xy k_y^2) / rho I_x) / (2 pi)
+    x_rot = next(c.frequency for c in cut_ons if c.kind == "x-rotation")
+    ky = 4 * np.pi / TABLE_1.width
+    assert_allclose(x_rot, np.sqrt((TABLE_1.shear_stiffness + 5.0 * ky**2) / TABLE_1.rotary_inertia) / (2 * np.pi))
+
+
+def test_plate_explorer_reset_and_a_bad_value():
+    """Reset gives back the paper's plate (D_xy = 0); a value the physics refuses is reported, not raised."""
+    ex = widgets.plate_explorer()
+    ex.controls["twist"].value = 12.0
+    ex.controls["m"].value = 6
+    ex.reset()
+    ref = figures.plate_roots(TABLE_1, ex.f)
+    for line, curve in zip(ex.lines, ref.curves, strict=True):
+        assert_allclose(line.get_ydata(), curve.y, rtol=1e-12)
+    assert ex.values()["twist"] == 0.0 and ex.belt() == TABLE_1
+    good = ex.image.value
+    ex.controls["twist"].min = -5.0  # a lecturer's widened slider: the plate refuses a negative twist stiffness
+    ex.controls["twist"].value = -2.0
+    assert "Not drawn" in ex.message.value and "twist_stiffness" in ex.message.value
+    assert ex.image.value == good
+    ex.controls["twist"].value = 1.0
+    assert ex.message.value == ""

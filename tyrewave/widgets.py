@@ -24,8 +24,8 @@ from .figures.render import LiveFigure, display
 from .parameters import (BAR, BELT_WAVE_SPEED, HUB_MASS, P1_EXPERIMENT, P1_TEST_TYRE, PAD_DIAMETER, SIDEWALL_TABLE_1,
                          TABLE_1, plate_bending_stiffness)
 
-__all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "ExperimentExplorer", "SidewallExplorer",
-           "dispersion_explorer", "mobility_explorer", "crossbelt_explorer", "experiment_explorer",
+__all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "PlateExplorer", "ExperimentExplorer", "SidewallExplorer",
+           "dispersion_explorer", "mobility_explorer", "crossbelt_explorer", "plate_explorer", "experiment_explorer",
            "sidewall_explorer", "belt_from_controls", "TyreExplorer", "HubExplorer", "tyre_explorer",
            "hub_explorer"]
 
@@ -288,6 +288,34 @@ def crossbelt_explorer():
     return CrossBeltExplorer(_figures.p1_fig10)
 
 
+class PlateExplorer(Explorer):
+    """The exact plate strip (issue 13): mode order, cross-belt tension N_y and shear S_y, twist stiffness D_xy."""
+
+    def make_controls(self):
+        return {
+            "m": _slider(W.IntSlider, "Cross-belt mode order m", value=2, min=0, max=8),
+            "tension_y_kN": _slider(W.FloatSlider, "Cross-belt tension N_y [kN/m]", value=TABLE_1.tension_y / 1e3,
+                                    min=0.0, max=80.0, step=0.5, readout_format=".1f"),
+            "shear_y": _log_slider("Cross-belt shear S_y [N/m]", TABLE_1.shear_stiffness_y, 3e4, 3e7, step=0.05),
+            # not in the papers: P1 (38) neglects it, so the paper's value is 0
+            "twist": _slider(W.FloatSlider, "Twist stiffness D_xy [N m]", value=0.0, min=0.0, max=20.0, step=0.5,
+                             readout_format=".1f"),
+        }
+
+    def figure_args(self):
+        v = self.values()
+        belt = replace(TABLE_1, tension_y=v["tension_y_kN"] * 1e3, shear_stiffness_y=v["shear_y"])
+        return belt, {"m": v["m"], "twist_stiffness": v["twist"]}
+
+    def status_text(self, b, kwargs):
+        m = kwargs["m"]
+        cut_ons = _crossbelt.cut_on_frequencies(b, m=m, form="plate", twist_stiffness=kwargs["twist_stiffness"],
+                                                f_max=float(self.f[-1]))
+        listed = ", ".join(f"{c.frequency:.0f} Hz ({c.kind})" for c in cut_ons)
+        return (f"mode m = {m} cuts on at {listed}; N<sub>y</sub> = {b.tension_y:.3g} N/m, "
+                f"S<sub>y</sub> = {b.shear_stiffness_y:.3g} N/m, D<sub>xy</sub> = {kwargs['twist_stiffness']:.3g} N m")
+
+
 class ExperimentExplorer(Explorer):
     """The virtual wave-speed experiment of P1 section 5 on its uninflated test tyre: spacing, distance, noise,
     averaging."""
@@ -331,6 +359,17 @@ class ExperimentExplorer(Explorer):
         c, sigma = _measurement.fit_phase_slope(self.spec.x, phase, kwargs["spacing"], band)
         return (f"group speed from the (unweighted) phase slope over {band[0]:.0f}-{band[1]:.0f} Hz: "
                 f"{c:.0f} &plusmn; {sigma:.0f} m/s (the paper: 148 m/s)")
+
+
+def plate_explorer():
+    """Explorer of the roots of a cross-belt mode of the exact plate strip (the chapter "The belt as a plate").
+
+    Returns
+    -------
+    PlateExplorer
+        The explorer; display it in a notebook, or take its ``widget``.
+    """
+    return PlateExplorer(_figures.plate_roots)
 
 
 def experiment_explorer():
@@ -488,6 +527,8 @@ EXPLORERS = {
     "dispersion": ("Dispersion", "Wavenumbers of the belt, P1 Figure 4", dispersion_explorer),
     "mobility": ("Mobility", "Input and transfer mobility, P1 Figure 8", mobility_explorer),
     "crossbelt": ("Cross-belt modes", "Roots of a cross-belt mode against m = 0, P1 Figure 10", crossbelt_explorer),
+    "plate": ("The belt as a plate", "Roots of a cross-belt mode of the exact plate strip: m, N_y, S_y, twist",
+              plate_explorer),
     "experiment": ("Wave-speed experiment", "The virtual phase-slope measurement, P1 Figure 13", experiment_explorer),
     "sidewall": ("Sidewall", "Input and transfer stiffness of the sidewall, P2 Figures 5, 7, 8, 14", sidewall_explorer),
     "tyre": ("Belt on its sidewalls", "Input mobility of a mode of the belt on its sidewalls, P2 Figures 17, 18",

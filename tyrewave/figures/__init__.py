@@ -21,7 +21,7 @@ from ._spec import (DASH_DOT, DASHED, DOTTED, MODE_GREYS, MODE_STYLES, PRESSURE_
                     SOLID, ArcLine, Arrow, Curve, Drawing, Entry, FigureSpec, Label, Line, Panel, Shape, figure,
                     frequency_axis, register, spectrum_axis)
 from .coupled import coupled_methods, coupled_mobility, coupled_sidewall_stiffness, p2_fig17, p2_fig18
-from .crossbelt import p1_fig9, p1_fig10, p1_fig11
+from .crossbelt import p1_fig9, p1_fig10, p1_fig11, plate_roots
 from .dispersion import p1_fig4, p1_fig6
 from .equations_of_motion import FIG3_WAVES, element_forces, p1_fig3
 from .measurement import p1_fig13, p1_fig15
@@ -53,7 +53,8 @@ __all__ = [
     "frequency_axis", "spectrum_axis", "paper_stiffness", "BELT_WAVE_SPEED", "MEASURED_PAD_STIFFNESS",
     "SOLID", "DASHED", "SHORT_DASH", "DASH_DOT", "DOTTED", "MODE_STYLES", "MODE_GREYS", "PRESSURE_STYLES", "FIG3_WAVES",
     "model_schematic", "element_forces", "sidewall_arcs",
-    "p1_fig3", "p1_fig4", "p1_fig6", "p1_fig8", "p1_fig9", "p1_fig10", "p1_fig11", "p1_fig13", "p1_fig15",
+    "p1_fig3", "p1_fig4", "p1_fig6", "p1_fig8", "p1_fig9", "p1_fig10", "p1_fig11", "plate_roots", "p1_fig13",
+    "p1_fig15",
     "p2_fig4", "p2_fig5", "p2_fig7", "p2_fig8", "p2_fig11", "p2_fig12", "p2_fig14", "p2_fig15",
     "sidewall_stiffness_spectrum", "coupled_sidewall_stiffness", "p2_fig17", "p2_fig18", "coupled_mobility",
     "coupled_methods", "p2_fig20", "p2_fig21", "p2_fig22", "p2_fig23", "p2_fig24", "p2_fig25", "p2_attenuation",

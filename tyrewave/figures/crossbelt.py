@@ -8,7 +8,7 @@ from ..parameters import TABLE_1
 from ._spec import (DASH_DOT, DASHED, DOTTED, MODE_GREYS, MODE_STYLES, SHORT_DASH, SOLID, Curve, FigureSpec,
                     register, spectrum_axis, style, with_styles)
 
-__all__ = ["p1_fig9", "p1_fig10", "p1_fig11", "mode_roots"]
+__all__ = ["p1_fig9", "p1_fig10", "p1_fig11", "mode_roots", "plate_roots"]
 
 
 def mode_roots(k, m):
@@ -119,3 +119,36 @@ def p1_fig11(belt=TABLE_1, f=None, *, sidewall_stiffness=0.0, modes=(0, 2, 4, 6)
     return FigureSpec("P1-11", "Input mobility modulus per width for a tensioned belt without a sidewall",
                       "frequency_Hz", f, curves, "Frequency [Hz]",
                       "Mobility per width [m s$^{-1}$ / (N m$^{-1}$)]", ylim=(1e-7, 1e-2))
+
+
+@register("plate-roots")
+def plate_roots(belt=TABLE_1, f=None, *, m=2, twist_stiffness=0.0):
+    """Real part of root 1 (solid) and root 2 (dashed) of cross-belt mode m of the exact plate strip.
+
+    The orthotropic Mindlin plate under P1's mode shapes (42), with an optional twist stiffness D_xy
+    (not in the papers): :func:`tyrewave.crossbelt.plate_wavenumbers`. With twist the plate has a third
+    root pair, the psi_y wave (root 3), which comes down from ``k = inf`` as D_xy grows; it is not drawn
+    (it is infinite without twist and above 1000 rad/m for a few N m over most of the band).
+
+    Parameters
+    ----------
+    belt : Belt, optional
+        The belt (:class:`tyrewave.parameters.Belt`); P1 Table 1 by default.
+    f : array_like, optional
+        Frequencies [Hz], > 0; 10 Hz - 10 kHz (:func:`tyrewave.figures.frequency_axis`) by default.
+    m : int, optional
+        Cross-belt mode order, an integer >= 0; 2 by default.
+    twist_stiffness : float, optional
+        D_xy [N m], finite and >= 0; 0 (P1 (38)) by default.
+
+    Returns
+    -------
+    FigureSpec
+        ``|Re k|`` of roots 1 and 2 [rad/m] against frequency [Hz].
+    """
+    f = spectrum_axis(f)
+    k = _crossbelt.plate_wavenumbers(2 * np.pi * f, belt, m=m, twist_stiffness=twist_stiffness)
+    curves = (Curve("plate, root 1", "rad/m", np.abs(k[:, 0].real), style(SOLID)),
+              Curve("plate, root 2", "rad/m", np.abs(k[:, 1].real), style(DASHED)))
+    return FigureSpec("plate-roots", "Real wavenumber roots of a cross-belt mode of the plate strip", "frequency_Hz",
+                      f, curves, "Frequency [Hz]", "Re k [rad/m]", ylim=(0.1, 1000.0))
