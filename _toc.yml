@@ -24,6 +24,7 @@ parts:
       - file: exercises/dispersion
       - file: exercises/mobility
       - file: exercises/crossbelt
+      - file: exercises/plate
       - file: exercises/measurement
       - file: exercises/sidewall_static
       - file: exercises/sidewall_dynamic
