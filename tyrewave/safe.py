@@ -663,16 +663,9 @@ def line_mobility(omega, belt, x=0.0, *, y=0.0, elements=40, edges=DEFAULT_EDGES
 
     Parameters
     ----------
-    omega : array_like
-        Angular frequency [rad/s], finite and ``> 0``.
-    belt : Belt
-        The belt (:class:`tyrewave.parameters.Belt`), as for :func:`wavenumbers`.
-    x : array_like, optional
-        Distance along the belt from the line force [m], finite, broadcastable with omega; 0 by default.
-    y : array_like, optional
-        Position across the width [m], in ``[-b/2, b/2]``, broadcastable with omega and x; 0 by default.
-    elements, edges, twist_stiffness
-        As for :func:`wavenumbers`.
+    omega, belt, x, y, elements, edges, twist_stiffness
+        As for :func:`point_mobility`: omega [rad/s] ``> 0``; x [m] from the line force; y [m] in
+        ``[-b/2, b/2]``, broadcastable with omega and x; elements an integer ``>= 2``.
 
     Returns
     -------

@@ -132,10 +132,8 @@ def plate_roots(belt=TABLE_1, f=None, *, m=2, twist_stiffness=0.0):
 
     Parameters
     ----------
-    belt : Belt, optional
-        The belt (:class:`tyrewave.parameters.Belt`); P1 Table 1 by default.
-    f : array_like, optional
-        Frequencies [Hz], > 0; 10 Hz - 10 kHz (:func:`tyrewave.figures.frequency_axis`) by default.
+    belt, f
+        As for :func:`p1_fig10`: the belt (P1 Table 1 by default) and the frequencies [Hz], > 0.
     m : int, optional
         Cross-belt mode order, an integer >= 0; 2 by default.
     twist_stiffness : float, optional
