@@ -9,6 +9,7 @@ parts:
       - file: book/dispersion
       - file: book/mobility
       - file: book/crossbelt
+      - file: book/plate
       - file: book/measurement
   - caption: "Paper 2: radial force transmission to the hub"
     chapters:
