@@ -181,10 +181,9 @@ def plate_dispersion(belt=TABLE_1, f=None, *, modes=(0, 2, 4, 6), elements=40, e
 
     Parameters
     ----------
-    belt : Belt, optional
-        The belt (:class:`tyrewave.parameters.Belt`); P1 Table 1 by default.
-    f : array_like, optional
-        Frequencies [Hz], > 0; 10 Hz - 10 kHz at 200 points by default.
+    belt, f
+        As for :func:`plate_fig10`: the belt, P1 Table 1 by default; frequencies [Hz] > 0, 10 Hz - 10 kHz at 200
+        points by default.
     modes : sequence of int, optional
         Mode orders m >= 0, one panel each; P1 Figure 10's 0, 2, 4, 6 by default.
     elements : int, optional
@@ -292,10 +291,8 @@ def plate_fig10_edges(belt=TABLE_1, f=None, *, edges=None, modes=(0, 2, 4, 6), e
 
     Parameters
     ----------
-    belt : Belt, optional
-        The belt (:class:`tyrewave.parameters.Belt`); P1 Table 1 by default.
-    f : array_like, optional
-        Frequencies [Hz], > 0; 10 Hz - 10 kHz at 200 points by default.
+    belt, f
+        As for :func:`plate_fig10` (the belt; frequencies [Hz] > 0).
     edges : optional
         SAFE's edges (:func:`tyrewave.safe.wavenumbers`); None (default) for the sidewall spring
         :func:`sidewall_spring` on both edges, rotation free.
