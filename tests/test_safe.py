@@ -455,3 +455,49 @@ def test_a_stiff_edge_spring_tends_to_the_pinned_edge_in_the_response():
 def test_forced_response_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):
         call()
+
+
+def test_mode_overlap_is_one_for_p1s_shape_and_zero_for_another():
+    from tyrewave.crossbelt import mode_shape
+
+    y = np.linspace(-TABLE_1.width / 2, TABLE_1.width / 2, 81)
+    shapes = np.stack([mode_shape(y, TABLE_1, m=2) * (3 - 2j), mode_shape(y, TABLE_1, m=4), np.zeros_like(y)])
+    o = safe.mode_overlap(y, shapes, TABLE_1, m=2)
+    assert o[0] == pytest.approx(1.0, abs=1e-12)  # any complex multiple of the shape
+    assert o[1] < 1e-3  # orthogonal cosines (trapezoidal rule)
+    assert o[2] == 0.0
+
+
+@pytest.mark.parametrize("m", [0, 1, 2, 4])
+def test_guided_safe_waves_have_p1s_shapes_and_the_plate_strips_roots(m):
+    """Under guided edges P1's shapes (42) are exact: the picked pair has overlap 1 with mode m, and its roots are
+    the plate strip's (form="plate") to the mesh's accuracy (exactly for the uniform m = 0)."""
+    w = 2 * np.pi * np.array([300.0, 1500.0, 3000.0])
+    wv = safe.waves(w, TABLE_1, elements=40)
+    index, overlap = safe.mode_index(wv, TABLE_1, m=m)
+    assert np.all(overlap > 1 - 1e-9)
+    k = safe.mode_wavenumbers(wv, TABLE_1, m=m)
+    assert_allclose(k, belt.wavenumbers(w, TABLE_1, m=m, form="plate"), rtol=1e-8 if m == 0 else 1e-2)
+    lam = k**2
+    assert np.all(lam[:, 0].real >= lam[:, 1].real)  # root 1 the larger Re k^2, as belt.wavenumbers
+
+
+def test_sidewall_springs_change_the_shapes_and_keep_the_waves_passive():
+    """Held by the static sidewall spring with the rotation free, the shapes leave P1's (overlap < 1) and every
+    wave still decays (Im k <= 0: the spring is passive, Im K_s >= 0)."""
+    Ks = safe.static_sidewall_spring()
+    assert Ks.real > 0 and Ks.imag >= 0
+    wv = safe.waves(2 * np.pi * 1000.0, TABLE_1, elements=40, edges=Ks)
+    assert np.all(wv.k.imag <= 1e-9)
+    for m in (0, 2, 4):
+        assert safe.mode_index(wv, TABLE_1, m=m)[1][0] < 0.99
+
+
+def test_cut_on_orders_give_the_plate_strips_flexural_cut_ons_under_guided_edges():
+    from tyrewave import crossbelt
+
+    c = safe.cut_on_frequencies(TABLE_1, elements=40, f_max=1000.0)
+    orders = safe.cut_on_orders(c, TABLE_1)
+    for m in (1, 2, 3, 4):
+        (f,) = c.frequency[(orders == m) & (c.kind == "flexural")]
+        assert f == pytest.approx(crossbelt.cut_on_frequency(TABLE_1, m=m, form="plate"), rel=1e-2)

@@ -162,10 +162,13 @@ from scipy.optimize import brentq
 from . import _validate
 from .belt import _quadratic_roots
 from .conventions import complex_modulus, outgoing_root
+from .coupled import sidewall_stiffness as _sidewall_stiffness
+from .crossbelt import mode_shape as _mode_shape
 from .foundation import belt_moduli, cross_moduli
-from .parameters import _check
+from .parameters import SIDEWALL_TABLE_1, TABLE_1, _check
 
 __all__ = ["EDGES", "SafeWaves", "CutOns", "mesh", "wavenumbers", "waves", "point_mobility", "line_mobility",
+           "node_weights", "mode_overlap", "mode_index", "mode_wavenumbers", "cut_on_orders", "static_sidewall_spring",
            "cut_on_frequencies"]
 
 #: The named edge conditions; a number or a callable is a sidewall spring on w.
@@ -789,3 +792,160 @@ def _self_consistent(K, mass, Tf, edges, rigid_y, f_max):
         for i in np.nonzero(np.sign(g[1:, j]) != np.sign(g[:-1, j]))[0]:
             found.append(brentq(lambda f, j=j: eigen_f(f)[0, j] - f, grid[i], grid[i + 1], xtol=1e-9, rtol=1e-12))
     return np.sort(np.array(found))
+
+
+# -- picking a cross-belt order among the strip's waves, and the tyre's edge spring ----------------------------
+
+def static_sidewall_spring(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1):
+    """The static stiffness of one sidewall, the spring that holds each edge of the belt in the chapter [N/m^2].
+
+    P2's sidewall (:func:`tyrewave.coupled.sidewall_stiffness`) at omega = 0 with the belt moving in phase
+    along it (``kx = 0``): the pressure and bending stiffness of the arc, with its loss.
+
+    Parameters
+    ----------
+    belt : Belt, optional
+        The belt (:class:`tyrewave.parameters.Belt`); P1 Table 1 by default.
+    sidewall : Sidewall, optional
+        The sidewall (:class:`tyrewave.parameters.Sidewall`); ``SIDEWALL_TABLE_1`` by default.
+
+    Returns
+    -------
+    complex
+        K_s(0) per unit length of belt for one sidewall [N/m^2], ``Im K_s >= 0``.
+    """
+    return complex(_sidewall_stiffness(0.0, belt, sidewall, kx=0.0))
+
+
+def node_weights(y):
+    """The trapezoidal rule's weights on the nodes across the width: the end nodes carry half an element.
+
+    Parameters
+    ----------
+    y : array_like of float, shape ``(N,)``
+        The nodes [m], ascending (:attr:`SafeWaves.y`).
+
+    Returns
+    -------
+    ndarray of float, shape ``(N,)``
+        The weights [m]: ``shape @ (node_weights(y) * other)`` integrates a product over the width.
+    """
+    y = np.asarray(y, dtype=float)
+    weights = np.gradient(y)
+    weights[[0, -1]] /= 2
+    return weights
+
+
+def mode_overlap(y, shapes, belt, *, m):
+    r"""How much a shape across the width is like P1's mode shape (42) of order m: the normalised projection.
+
+    .. math::
+
+        o = \frac{\left|\int s\,\psi_m\,dy\right|}{\sqrt{\int |s|^2 dy\,\int \psi_m^2 dy}}
+
+    (trapezoidal rule on the nodes), 1 for ``s`` proportional to ``psi_m`` and 0 for a shape orthogonal to it.
+
+    Parameters
+    ----------
+    y : array_like of float, shape ``(N,)``
+        Positions across the belt [m], in [-b/2, b/2], ascending (the SAFE nodes).
+    shapes : array_like, shape ``(..., N)``
+        Shapes at those positions (real or complex; any unit); an all-zero shape has overlap 0.
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`), of width b.
+    m : int
+        Cross-belt mode order, an integer ``>= 0`` (:func:`tyrewave.crossbelt.mode_shape`).
+
+    Returns
+    -------
+    ndarray of float, shape ``shapes.shape[:-1]``
+        The overlap [-], in [0, 1].
+    """
+    y = np.asarray(y, dtype=float)
+    s = np.asarray(shapes)
+    weights = node_weights(y)
+    psi = _mode_shape(y, belt, m=m)
+    num = np.abs(s @ (weights * psi))
+    den = np.sqrt(np.sum(weights * np.abs(s) ** 2, axis=-1) * np.sum(weights * psi**2))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(den > 0, num / np.where(den > 0, den, 1.0), 0.0)
+
+
+def mode_index(waves, belt, *, m):
+    """Which two of SAFE's waves are root 1 and root 2 of cross-belt mode m: their w most like P1's shape (42).
+
+    Without twist the strip separates into cross-section patterns, each with one pair of roots and one shape w
+    across the width (this module); under guided edges the patterns are P1's shapes. The two waves
+    with the largest :func:`mode_overlap` with order m are that pattern's pair, root 1 the larger ``Re k^2`` as
+    in :func:`tyrewave.belt.wavenumbers`.
+
+    Parameters
+    ----------
+    waves : SafeWaves
+        The strip's waves, :func:`waves` (without twist).
+    belt : Belt
+        The belt they were computed for (its width).
+    m : int
+        Cross-belt mode order, an integer ``>= 0``.
+
+    Returns
+    -------
+    index : ndarray of int, shape ``waves.k.shape[:-1] + (2,)``
+        Positions of root 1 and root 2 along the last axis of ``waves.k``.
+    overlap : ndarray of float, the same shape
+        Their :func:`mode_overlap` with order m [-].
+    """
+    o = mode_overlap(waves.y, waves.w, belt, m=m)
+    pair = np.argsort(-o, axis=-1, kind="stable")[..., :2]
+    lam = np.take_along_axis(waves.k, pair, axis=-1) ** 2
+    swap = lam[..., 1].real > lam[..., 0].real
+    pair = np.where(swap[..., None], pair[..., ::-1], pair)
+    return pair, np.take_along_axis(o, pair, axis=-1)
+
+
+def mode_wavenumbers(waves, belt, *, m):
+    """Root 1 and root 2 of cross-belt mode m among SAFE's waves (:func:`mode_index`) [rad/m].
+
+    Parameters
+    ----------
+    waves : SafeWaves
+        :func:`waves` (without twist).
+    belt : Belt
+        The belt they were computed for.
+    m : int
+        Cross-belt mode order, an integer ``>= 0``.
+
+    Returns
+    -------
+    ndarray of complex, shape ``waves.k.shape[:-1] + (2,)``
+        Root 1 and root 2 [rad/m], ``Im k <= 0``, as :func:`tyrewave.belt.wavenumbers` orders them.
+    """
+    index, _ = mode_index(waves, belt, m=m)
+    return np.take_along_axis(waves.k, index, axis=-1)
+
+
+def cut_on_orders(cut_ons, belt, *, orders=None):
+    """The cross-belt order of each of SAFE's k = 0 shapes: the order of P1 (42) its shape is most like.
+
+    The shape compared is psi_x for an ``"x-rotation"`` and w otherwise (:func:`mode_overlap`). Without twist
+    the x-rotations of all patterns share one frequency, so their shapes are any mixture of the patterns and
+    their order means nothing.
+
+    Parameters
+    ----------
+    cut_ons : CutOns
+        :func:`cut_on_frequencies`.
+    belt : Belt
+        The belt they were computed for.
+    orders : iterable of int, optional
+        The orders to compare with (``>= 0``); by default every order the nodes resolve, 0 to ``len(y) - 1``.
+
+    Returns
+    -------
+    ndarray of int, shape ``cut_ons.frequency.shape``
+        The order of each k = 0 frequency.
+    """
+    orders = np.arange(cut_ons.y.size) if orders is None else np.asarray(list(orders), dtype=int)
+    shapes = np.where((cut_ons.kind == "x-rotation")[:, None], cut_ons.psi_x, cut_ons.w)
+    o = np.stack([mode_overlap(cut_ons.y, shapes, belt, m=int(m)) for m in orders], axis=-1)
+    return orders[np.argmax(o, axis=-1)] if o.size else np.zeros(0, dtype=int)

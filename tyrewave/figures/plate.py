@@ -5,22 +5,20 @@ P1's mode shapes (42), exact between guided edges); P1 (44) is ``form="paper"``;
 elimination is ``form="eliminated"``; SAFE is :mod:`tyrewave.safe`, the cross-section by waveguide finite
 elements. Every figure passes ``form=`` explicitly, so that none depends on the package's default form.
 
-SAFE returns every wave of the strip at once, ordered by ``Re k^2``; :func:`safe_mode_index` picks the two
+SAFE returns every wave of the strip at once, ordered by ``Re k^2``; :func:`tyrewave.safe.mode_index` picks the two
 waves of one cross-belt order m by their shape across the width, the pattern of P1 (42) they are most like.
 """
 
 import numpy as np
 
 from .. import belt as _belt
-from .. import coupled as _coupled
 from .. import crossbelt as _crossbelt
 from .. import safe as _safe
-from ..parameters import SIDEWALL_TABLE_1, TABLE_1
+from ..parameters import TABLE_1
 from ._spec import DASHED, SOLID, Curve, FigureSpec, register, spectrum_axis, style
 from .crossbelt import mode_roots
 
-__all__ = ["FORMS", "sidewall_spring", "mode_overlap", "safe_mode_index", "safe_mode_wavenumbers", "cut_on_orders",
-           "plate_dispersion", "plate_mode_shapes", "plate_fig10", "plate_fig10_edges"]
+__all__ = ["FORMS", "plate_dispersion", "plate_mode_shapes", "plate_fig10", "plate_fig10_edges"]
 
 #: The three closed forms of mode m, as (form, legend name, line grey, line width): the plate strip, P1 (44)
 #: and the one-dimensional elimination (drawn wide and light, under the others).
@@ -29,149 +27,6 @@ FORMS = (("plate", "plate", "black", 1.3), ("paper", "P1 (44)", "0.45", 1.3), ("
 #: SAFE's roots 1 and 2 in the comparisons: markers only, one in every few frequencies.
 _SAFE_STYLES = ({"linestyle": "none", "color": "black", "marker": "o", "markersize": 3.5, "fillstyle": "none"},
                 {"linestyle": "none", "color": "0.3", "marker": "x", "markersize": 3.5})
-
-
-def sidewall_spring(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1):
-    """The static stiffness of one sidewall, the spring that holds each edge of the belt in the chapter [N/m^2].
-
-    P2's sidewall (:func:`tyrewave.coupled.sidewall_stiffness`) at omega = 0 with the belt moving in phase
-    along it (``kx = 0``): the pressure and bending stiffness of the arc, with its loss.
-
-    Parameters
-    ----------
-    belt : Belt, optional
-        The belt (:class:`tyrewave.parameters.Belt`); P1 Table 1 by default.
-    sidewall : Sidewall, optional
-        The sidewall (:class:`tyrewave.parameters.Sidewall`); ``SIDEWALL_TABLE_1`` by default.
-
-    Returns
-    -------
-    complex
-        K_s(0) per unit length of belt for one sidewall [N/m^2], ``Im K_s >= 0``.
-    """
-    return complex(_coupled.sidewall_stiffness(0.0, belt, sidewall, kx=0.0))
-
-
-def _trapezoid(y):
-    """The trapezoidal rule's weights on the nodes y [m]: the end nodes carry half an element."""
-    weights = np.gradient(y)
-    weights[[0, -1]] /= 2
-    return weights
-
-
-def mode_overlap(y, shapes, belt, *, m):
-    r"""How much a shape across the width is like P1's mode shape (42) of order m: the normalised projection.
-
-    .. math::
-
-        o = \frac{\left|\int s\,\psi_m\,dy\right|}{\sqrt{\int |s|^2 dy\,\int \psi_m^2 dy}}
-
-    (trapezoidal rule on the nodes), 1 for ``s`` proportional to ``psi_m`` and 0 for a shape orthogonal to it.
-
-    Parameters
-    ----------
-    y : array_like of float, shape ``(N,)``
-        Positions across the belt [m], in [-b/2, b/2], ascending (the SAFE nodes).
-    shapes : array_like, shape ``(..., N)``
-        Shapes at those positions (real or complex; any unit); an all-zero shape has overlap 0.
-    belt : Belt
-        The belt (:class:`tyrewave.parameters.Belt`), of width b.
-    m : int
-        Cross-belt mode order, an integer ``>= 0`` (:func:`tyrewave.crossbelt.mode_shape`).
-
-    Returns
-    -------
-    ndarray of float, shape ``shapes.shape[:-1]``
-        The overlap [-], in [0, 1].
-    """
-    y = np.asarray(y, dtype=float)
-    s = np.asarray(shapes)
-    weights = _trapezoid(y)
-    psi = _crossbelt.mode_shape(y, belt, m=m)
-    num = np.abs(s @ (weights * psi))
-    den = np.sqrt(np.sum(weights * np.abs(s) ** 2, axis=-1) * np.sum(weights * psi**2))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(den > 0, num / np.where(den > 0, den, 1.0), 0.0)
-
-
-def safe_mode_index(waves, belt, *, m):
-    """Which two of SAFE's waves are root 1 and root 2 of cross-belt mode m: their w most like P1's shape (42).
-
-    Without twist the strip separates into cross-section patterns, each with one pair of roots and one shape w
-    across the width (:mod:`tyrewave.safe`); under guided edges the patterns are P1's shapes. The two waves
-    with the largest :func:`mode_overlap` with order m are that pattern's pair, root 1 the larger ``Re k^2`` as
-    in :func:`tyrewave.belt.wavenumbers`.
-
-    Parameters
-    ----------
-    waves : SafeWaves
-        The strip's waves, :func:`tyrewave.safe.waves` (without twist).
-    belt : Belt
-        The belt they were computed for (its width).
-    m : int
-        Cross-belt mode order, an integer ``>= 0``.
-
-    Returns
-    -------
-    index : ndarray of int, shape ``waves.k.shape[:-1] + (2,)``
-        Positions of root 1 and root 2 along the last axis of ``waves.k``.
-    overlap : ndarray of float, the same shape
-        Their :func:`mode_overlap` with order m [-].
-    """
-    o = mode_overlap(waves.y, waves.w, belt, m=m)
-    pair = np.argsort(-o, axis=-1, kind="stable")[..., :2]
-    lam = np.take_along_axis(waves.k, pair, axis=-1) ** 2
-    swap = lam[..., 1].real > lam[..., 0].real
-    pair = np.where(swap[..., None], pair[..., ::-1], pair)
-    return pair, np.take_along_axis(o, pair, axis=-1)
-
-
-def safe_mode_wavenumbers(waves, belt, *, m):
-    """Root 1 and root 2 of cross-belt mode m among SAFE's waves (:func:`safe_mode_index`) [rad/m].
-
-    Parameters
-    ----------
-    waves : SafeWaves
-        :func:`tyrewave.safe.waves` (without twist).
-    belt : Belt
-        The belt they were computed for.
-    m : int
-        Cross-belt mode order, an integer ``>= 0``.
-
-    Returns
-    -------
-    ndarray of complex, shape ``waves.k.shape[:-1] + (2,)``
-        Root 1 and root 2 [rad/m], ``Im k <= 0``, as :func:`tyrewave.belt.wavenumbers` orders them.
-    """
-    index, _ = safe_mode_index(waves, belt, m=m)
-    return np.take_along_axis(waves.k, index, axis=-1)
-
-
-def cut_on_orders(cut_ons, belt, *, orders=None):
-    """The cross-belt order of each of SAFE's k = 0 shapes: the order of P1 (42) its shape is most like.
-
-    The shape compared is psi_x for an ``"x-rotation"`` and w otherwise (:func:`mode_overlap`). Without twist
-    the x-rotations of all patterns share one frequency, so their shapes are any mixture of the patterns and
-    their order means nothing.
-
-    Parameters
-    ----------
-    cut_ons : CutOns
-        :func:`tyrewave.safe.cut_on_frequencies`.
-    belt : Belt
-        The belt they were computed for.
-    orders : iterable of int, optional
-        The orders to compare with (``>= 0``); by default every order the nodes resolve, 0 to ``len(y) - 1``.
-
-    Returns
-    -------
-    ndarray of int, shape ``cut_ons.frequency.shape``
-        The order of each k = 0 frequency.
-    """
-    orders = np.arange(cut_ons.y.size) if orders is None else np.asarray(list(orders), dtype=int)
-    shapes = np.where((cut_ons.kind == "x-rotation")[:, None], cut_ons.psi_x, cut_ons.w)
-    o = np.stack([mode_overlap(cut_ons.y, shapes, belt, m=int(m)) for m in orders], axis=-1)
-    return orders[np.argmax(o, axis=-1)] if o.size else np.zeros(0, dtype=int)
 
 
 @register("plate-dispersion")
@@ -209,7 +64,7 @@ def plate_dispersion(belt=TABLE_1, f=None, *, modes=(0, 2, 4, 6), elements=40, e
             k = _belt.wavenumbers(w, belt, m=m, form=form)
             curves += [Curve(f"m = {m}, {name}, root {r + 1}", "rad/m", np.abs(k[:, r].real),
                              style((SOLID, DASHED)[r], grey, lw), panel) for r in range(2)]
-        k = safe_mode_wavenumbers(wv, belt, m=m)
+        k = _safe.mode_wavenumbers(wv, belt, m=m)
         curves += [Curve(f"m = {m}, SAFE, root {r + 1}", "rad/m", np.abs(k[:, r].real),
                          {**_SAFE_STYLES[r], "markevery": (r * every // 2, every)}, panel) for r in range(2)]
     return FigureSpec("plate-dispersion", "Roots of the cross-belt modes: plate strip, P1 (44), eliminated and SAFE",
@@ -233,7 +88,7 @@ def plate_mode_shapes(belt=TABLE_1, frequency=500.0, *, modes=(0, 2, 4, 6), elem
         SAFE's elements across the width, ``>= 2``; 40 by default.
     edges : optional
         SAFE's edges (:func:`tyrewave.safe.wavenumbers`); None (default) for the sidewall spring
-        :func:`sidewall_spring` on both edges, rotation free.
+        :func:`tyrewave.safe.static_sidewall_spring` on both edges, rotation free.
 
     Returns
     -------
@@ -241,14 +96,14 @@ def plate_mode_shapes(belt=TABLE_1, frequency=500.0, *, modes=(0, 2, 4, 6), elem
         Against y / b [-], a panel per mode: P1's shape (42) (thin black) and SAFE's w [-] (wide grey), SAFE's
         scaled so that its projection on P1's shape has the coefficient 1, and its real part taken.
     """
-    edges = sidewall_spring(belt) if edges is None else edges
+    edges = _safe.static_sidewall_spring(belt) if edges is None else edges
     wv = _safe.waves(2 * np.pi * float(frequency), belt, elements=elements, edges=edges)
     y = wv.y
-    weights = _trapezoid(y)
+    weights = _safe.node_weights(y)
     curves = []
     for panel, m in enumerate(modes):
         psi = _crossbelt.mode_shape(y, belt, m=m)
-        s = wv.w[safe_mode_index(wv, belt, m=m)[0][0]]
+        s = wv.w[_safe.mode_index(wv, belt, m=m)[0][0]]
         s = s * np.sum(weights * psi**2) / (s @ (weights * psi))  # its projection on P1's shape: 1
         curves += [Curve(f"m = {m}, P1 (42)", "-", psi, style(SOLID, "black", 1.0), panel),
                    Curve(f"m = {m}, SAFE", "-", s.real, style(SOLID, "0.6", 3.0), panel)]
@@ -295,9 +150,9 @@ def plate_fig10_edges(belt=TABLE_1, f=None, *, edges=None, modes=(0, 2, 4, 6), e
         As for :func:`plate_fig10` (the belt; frequencies [Hz] > 0).
     edges : optional
         SAFE's edges (:func:`tyrewave.safe.wavenumbers`); None (default) for the sidewall spring
-        :func:`sidewall_spring` on both edges, rotation free.
+        :func:`tyrewave.safe.static_sidewall_spring` on both edges, rotation free.
     modes : sequence of int, optional
-        Mode orders m >= 0: the SAFE patterns most like P1's shapes (:func:`safe_mode_index`).
+        Mode orders m >= 0: the SAFE patterns most like P1's shapes (:func:`tyrewave.safe.mode_index`).
     elements : int, optional
         SAFE's elements across the width, ``>= 2``; 40 by default.
 
@@ -306,10 +161,10 @@ def plate_fig10_edges(belt=TABLE_1, f=None, *, edges=None, modes=(0, 2, 4, 6), e
     FigureSpec
     """
     f = spectrum_axis(f, n=200)
-    edges = sidewall_spring(belt) if edges is None else edges
+    edges = _safe.static_sidewall_spring(belt) if edges is None else edges
     wv = _safe.waves(2 * np.pi * f, belt, elements=elements, edges=edges)
     curves = []
     for m in modes:
-        curves += mode_roots(safe_mode_wavenumbers(wv, belt, m=m), m)
+        curves += mode_roots(_safe.mode_wavenumbers(wv, belt, m=m), m)
     return FigureSpec("plate-P1-10-edges", "Real wavenumber roots of the belt held by sidewall springs (SAFE)",
                       "frequency_Hz", f, tuple(curves), "Frequency [Hz]", "Re k [rad/m]", ylim=(0.1, 1000.0))
