@@ -97,12 +97,30 @@ def test_switch_is_below_then_above_the_ring_frequency():
 def test_the_fixed_point_is_self_consistent(m):
     """Above the ring frequency K_s is the straight sidewall at k_x = Re k_1 of the belt on that K_s."""
     w = W[F > 400]
-    Ks = coupled.sidewall_stiffness(w, TABLE_1, S, m=m, model="above")
-    k1 = belt.wavenumbers(w, TABLE_1, m=m, sidewall_stiffness=Ks)[:, 0]
-    free = belt.wavenumbers(w, TABLE_1, m=m)[:, 0]
+    Ks = coupled.sidewall_stiffness(w, TABLE_1, S, m=m, model="above", form="eliminated")
+    k1 = belt.wavenumbers(w, TABLE_1, m=m, sidewall_stiffness=Ks, form="eliminated")[:, 0]
+    free = belt.wavenumbers(w, TABLE_1, m=m, form="eliminated")[:, 0]
     below_cut_on = np.abs(free.imag) > np.abs(free.real)  # no travelling wave: taken at k_x = 0
     kx = np.where(below_cut_on, 0.0, np.abs(k1.real))
     assert_allclose(Ks, sw.straight_stiffness(w, S, kx=kx)[0], rtol=1e-8)
+    assert np.any(~below_cut_on)
+
+
+@pytest.mark.parametrize("m", MODES)
+def test_the_plate_fixed_point_is_self_consistent_with_one_of_its_waves(m):
+    """The same for the plate strip (the default form), where the wave found may be root 2 (coupled._above's
+    step 2): above the pole of K_y both roots of a mode m > 0 travel. At every frequency K_s is the straight
+    sidewall at k_x = |Re k| of root 1 or of root 2 of the belt on that K_s; for m = 0 and 2, of root 1."""
+    w = W[F > 400]
+    Ks = coupled.sidewall_stiffness(w, TABLE_1, S, m=m, model="above")
+    k = belt.wavenumbers(w, TABLE_1, m=m, sidewall_stiffness=Ks, form="plate")
+    free = belt.wavenumbers(w, TABLE_1, m=m, form="plate")[:, 0]
+    below_cut_on = np.abs(free.imag) > np.abs(free.real)  # no travelling wave: taken at k_x = 0
+    consistent = [np.isclose(Ks, sw.straight_stiffness(w, S, kx=np.where(below_cut_on, 0.0, np.abs(k[:, j].real)))[0],
+                             rtol=1e-8, atol=0) for j in (0, 1)]
+    assert np.all(consistent[0] | consistent[1])
+    if m in (0, 2):
+        assert np.all(consistent[0])
     assert np.any(~below_cut_on)
 
 
@@ -160,8 +178,8 @@ def test_where_the_labels_swap_the_fixed_point_follows_the_travelling_wave():
     s = replace(S, length=0.09549, width=0.10483, thickness=9.931e-3, bending_stiffness=1.1542, modulus=1.01861e8,
                 pressure=0.92814 * BAR, bending_loss_factor=0.14956, tension_loss_factor=0.04938)
     w = 2 * np.pi * np.linspace(786.0, 830.0, 20)
-    Ks = coupled.sidewall_stiffness(w, b, s, m=4, model="above")
-    k = belt.wavenumbers(w, b, m=4, sidewall_stiffness=Ks)
+    Ks = coupled.sidewall_stiffness(w, b, s, m=4, model="above", form="eliminated")
+    k = belt.wavenumbers(w, b, m=4, sidewall_stiffness=Ks, form="eliminated")
     j = np.argmax(np.abs(k.real) / np.abs(k), axis=-1)
     kx = np.abs(k[np.arange(w.size), j].real)
     assert j[0] == 1 and j[-1] == 0
@@ -169,21 +187,23 @@ def test_where_the_labels_swap_the_fixed_point_follows_the_travelling_wave():
     assert np.all(np.diff(kx) > 0) and np.max(np.abs(np.diff(kx, 2))) < 0.1 * np.min(np.diff(kx))
 
 
-@pytest.mark.parametrize("m", MODES)
-def test_the_fixed_point_is_continuous_along_a_sweep(m):
+@pytest.mark.parametrize("m, form", [(m, "eliminated") for m in MODES] + [(0, "plate"), (2, "plate")])
+def test_the_fixed_point_is_continuous_along_a_sweep(m, form):
     """Where the self-consistent branch goes on, the solution follows it; it jumps only where the branch ends.
 
     On a fine sweep, k_x changes between neighbours by a few times the step in ln omega, except near
     a fold, where the branch meets another and both end (near the sidewall's resonances). At every
     larger step no self-consistent wave may lie nearer the neighbour's k_x than the one taken (a
     dense scan of h = |Re k| - q for both waves, independent of the solver). P1 Table 1's
-    sidewall (B_s = 17 N m) over the ring frequency to 5 kHz; the preset's is the next test.
+    sidewall (B_s = 17 N m) over the ring frequency to 5 kHz; the preset's is the next test. The plate (the
+    default form) holds it for m = 0 and 2; for m = 4 and 6 its branch jumps near the poles of K_y, where
+    root 2 travels too and the wave followed may change (the previous tests).
     """
     s = replace(S, bending_stiffness=B_S_TABLE_1)
     w = 2 * np.pi * np.geomspace(sw.ring_frequency(s), 5000.0, 2000)
-    Ks = coupled.sidewall_stiffness(w, TABLE_1, s, m=m, model="above")
-    k1 = belt.wavenumbers(w, TABLE_1, m=m, sidewall_stiffness=Ks)[:, 0]
-    free = belt.wavenumbers(w, TABLE_1, m=m)[:, 0]
+    Ks = coupled.sidewall_stiffness(w, TABLE_1, s, m=m, model="above", form=form)
+    k1 = belt.wavenumbers(w, TABLE_1, m=m, sidewall_stiffness=Ks, form=form)[:, 0]
+    free = belt.wavenumbers(w, TABLE_1, m=m, form=form)[:, 0]
     travelling = np.abs(free.imag) <= np.abs(free.real)  # below it k_x = 0, the mode's cut-on
     assert np.all(travelling[np.argmax(travelling):])
     kx, wt = np.abs(k1.real[travelling]), w[travelling]
@@ -192,7 +212,8 @@ def test_the_fixed_point_is_continuous_along_a_sweep(m):
         step = 0.999 * abs(kx[n + 1] - kx[n])
         q = np.linspace(kx[n] - step, kx[n] + step, 2001)
         Kq = sw.straight_stiffness(np.full(q.shape, wt[n + 1]), s, kx=q)[0]
-        k = belt.wavenumbers(np.full(q.shape, wt[n + 1]), TABLE_1, m=m, sidewall_stiffness=coupled._passive(Kq))
+        k = belt.wavenumbers(np.full(q.shape, wt[n + 1]), TABLE_1, m=m, sidewall_stiffness=coupled._passive(Kq),
+                             form=form)
         h = np.abs(k.real) - q[:, None]
         assert not np.any(np.sign(h[1:]) != np.sign(h[:-1])), (m, wt[n + 1] / (2 * np.pi))
 

@@ -63,10 +63,12 @@ def test_paper_form_is_equation_44_with_a_restoring_sidewall():
     assert_allclose(np.abs(eq44), 0, atol=1e-6 * b.bending_stiffness * np.abs(k[0]) ** 4)
 
 
+@pytest.mark.parametrize("form", ["eliminated", "plate"])
 @pytest.mark.parametrize("m", [1, 2, 3, 4, 6])
-def test_cut_on_is_where_the_lossless_root_goes_to_zero(m):
-    f_c = crossbelt.cut_on_frequency(LOSSLESS, m=m)
-    below, at, above = belt.wavenumbers(2 * np.pi * np.array([0.97, 1.0, 1.03]) * f_c, LOSSLESS, m=m)[:, 0]
+def test_cut_on_is_where_the_lossless_root_goes_to_zero(m, form):
+    f_c = crossbelt.cut_on_frequency(LOSSLESS, m=m, form=form)
+    below, at, above = belt.wavenumbers(2 * np.pi * np.array([0.97, 1.0, 1.03]) * f_c, LOSSLESS, m=m,
+                                        form=form)[:, 0]
     assert abs(at) < 1e-5 * abs(above) * 100
     assert abs(below.imag) > abs(below.real) * 0.999 or below.real == 0  # not propagating below
     assert above.imag == 0 and above.real > 0  # propagating above
@@ -78,16 +80,20 @@ def test_cut_on_formula_is_the_root_of_the_paper_form(m):
                     crossbelt.cut_on_frequency_formula(TABLE_1, m=m), rtol=1e-8)
 
 
-def test_cut_on_rises_with_mode_order_and_with_cross_belt_tension():
-    f = [crossbelt.cut_on_frequency(TABLE_1, m=m) for m in range(1, 7)]
+@pytest.mark.parametrize("form", ["eliminated", "plate"])
+def test_cut_on_rises_with_mode_order_and_with_cross_belt_tension(form):
+    f = [crossbelt.cut_on_frequency(TABLE_1, m=m, form=form) for m in range(1, 7)]
     assert np.all(np.diff(f) > 0)
-    assert crossbelt.cut_on_frequency(replace(TABLE_1, tension_y=4e4), m=2) > crossbelt.cut_on_frequency(TABLE_1, m=2)
+    assert (crossbelt.cut_on_frequency(replace(TABLE_1, tension_y=4e4), m=2, form=form)
+            > crossbelt.cut_on_frequency(TABLE_1, m=2, form=form))
 
 
-def test_exact_form_keeps_the_rotational_cut_on_of_every_mode():
-    """A foundation acts on w only: the rotational cut-on sqrt(S / rho I) is the same for every m."""
+@pytest.mark.parametrize("form", ["eliminated", "plate"])
+def test_exact_form_keeps_the_rotational_cut_on_of_every_mode(form):
+    """A foundation acts on w only: the rotational (x-rotation) cut-on sqrt(S / rho I) is the same for every m."""
     for m in (0, 2, 4):
-        assert_allclose(crossbelt.rotational_cut_on_frequency(TABLE_1, m=m), belt.rotational_cut_on(TABLE_1))
+        assert_allclose(crossbelt.rotational_cut_on_frequency(TABLE_1, m=m, form=form),
+                        belt.rotational_cut_on(TABLE_1))
     assert crossbelt.rotational_cut_on_frequency(TABLE_1, m=2, form="paper") > belt.rotational_cut_on(TABLE_1)
 
 
@@ -128,32 +134,56 @@ def test_mode_shapes_are_orthogonal_and_largest_at_the_edges():
     assert_allclose(np.abs(shapes[:, [0, -1]]), 1.0, atol=1e-12)
 
 
+@pytest.mark.parametrize("form", ["eliminated", "plate"])
 @pytest.mark.parametrize("m", [0, 2, 4, 6])
-def test_modal_input_mobility_is_passive(m):
+def test_modal_input_mobility_is_passive(m, form):
     for ks in (0.0, 1e5):
-        assert np.all(crossbelt.modal_mobility(OMEGA, TABLE_1, m=m, sidewall_stiffness=ks).real >= 0)
+        assert np.all(crossbelt.modal_mobility(OMEGA, TABLE_1, m=m, sidewall_stiffness=ks, form=form).real >= 0)
 
 
-def test_modes_settle_to_twice_m0_at_the_input():
+@pytest.mark.parametrize("form", ["eliminated", "plate"])
+def test_modes_settle_to_twice_m0_at_the_input(form):
     w = 2 * np.pi * np.array([3000.0, 6000.0, 1e4])
-    ratio = np.abs(crossbelt.modal_mobility(w, TABLE_1, m=2) / crossbelt.modal_mobility(w, TABLE_1, m=0))
+    ratio = np.abs(crossbelt.modal_mobility(w, TABLE_1, m=2, form=form)
+                   / crossbelt.modal_mobility(w, TABLE_1, m=0, form=form))
     assert np.all(np.abs(ratio - 2) < 0.2)
 
 
 def test_point_mobility_terms_fall_as_m_to_the_minus_two():
     w = 2 * np.pi * np.array([200.0, 1000.0, 3000.0])
-    terms = crossbelt.point_mobility_terms(w, TABLE_1, m_max=240)
+    terms = crossbelt.point_mobility_terms(w, TABLE_1, m_max=240, form="eliminated")
     slope = np.log(np.abs(terms[120]) / np.abs(terms[60])) / np.log(2.0)  # m = 240 against m = 120
     assert_allclose(slope, -2.0, atol=0.05)
 
 
+def test_plate_point_mobility_terms_fall_as_one_over_m_and_refuse_a_tail():
+    """The plate's foundation is shear-limited, K_y -> S_y k_y^2 for B_y k_y^2 >> S_y (foundation.modal_stiffness):
+    a stiffness-controlled mode's line-force mobility on a stiff foundation K is i omega / (2 sqrt(S_x K)) (the
+    shear-limited belt), so the terms fall as 1/m and the point mobility at the force grows as ln m_max."""
+    w = 2 * np.pi * np.array([200.0, 1000.0, 3000.0])
+    terms = crossbelt.point_mobility_terms(w, TABLE_1, m_max=240, form="plate")
+    slope = np.log(np.abs(terms[120]) / np.abs(terms[60])) / np.log(2.0)  # m = 240 against m = 120
+    assert_allclose(slope, -1.0, atol=0.05)
+    K = crossbelt.modal_stiffness(w, TABLE_1, m=240, form="plate")[0]
+    assert_allclose(np.abs(terms[120]), crossbelt.modal_force(m=240) * w / (2 * np.sqrt(TABLE_1.shear_stiffness
+                                                                                         * np.abs(K))) / TABLE_1.width,
+                    rtol=0.1)
+    with pytest.raises(ValueError, match="tail"):
+        crossbelt.point_mobility(w, TABLE_1)
+    # away from the force it converges in few modes below the thickness-shear cut-on sqrt(S_x / rho I_x); above
+    # it the modes whose psi_y resonance (the pole of K_y) lies near omega travel too (K_y < 0 just below it)
+    low = w[w < 2 * np.pi * belt.rotational_cut_on(TABLE_1)]
+    away = crossbelt.point_mobility(low, TABLE_1, 0.5, m_max=20)
+    assert_allclose(away, crossbelt.point_mobility(low, TABLE_1, 0.5, m_max=200), rtol=1e-6)
+
+
 def test_point_mobility_converges_and_its_tail_estimate_works():
     w = 2 * np.pi * np.array([200.0, 1000.0, 3000.0])
-    reference = crossbelt.point_mobility(w, TABLE_1, m_max=800, tail=False)
-    reference_tail = crossbelt.point_mobility(w, TABLE_1, m_max=800)
+    reference = crossbelt.point_mobility(w, TABLE_1, m_max=800, tail=False, form="eliminated")
+    reference_tail = crossbelt.point_mobility(w, TABLE_1, m_max=800, form="eliminated")
     assert np.all(np.abs(reference_tail / reference - 1) < 0.01)  # the 800-term sum has converged to 1 %
-    plain = crossbelt.point_mobility(w, TABLE_1, m_max=80, tail=False)
-    with_tail = crossbelt.point_mobility(w, TABLE_1, m_max=80)
+    plain = crossbelt.point_mobility(w, TABLE_1, m_max=80, tail=False, form="eliminated")
+    with_tail = crossbelt.point_mobility(w, TABLE_1, m_max=80, form="eliminated")
     err_plain = np.abs(plain / reference_tail - 1)
     err_tail = np.abs(with_tail / reference_tail - 1)
     assert np.all(err_tail < 0.2 * err_plain)
@@ -162,20 +192,21 @@ def test_point_mobility_converges_and_its_tail_estimate_works():
 
 def test_point_mobility_away_from_the_force_needs_few_modes():
     w = 2 * np.pi * 1000.0
-    a = crossbelt.point_mobility(w, TABLE_1, 0.5, m_max=20)
-    b = crossbelt.point_mobility(w, TABLE_1, 0.5, m_max=200)
+    a = crossbelt.point_mobility(w, TABLE_1, 0.5, m_max=20, form="eliminated")
+    b = crossbelt.point_mobility(w, TABLE_1, 0.5, m_max=200, form="eliminated")
     assert_allclose(a, b, rtol=1e-6)
 
 
-def test_odd_modes_are_not_excited_on_the_midline():
+@pytest.mark.parametrize("form", ["eliminated", "plate"])
+def test_odd_modes_are_not_excited_on_the_midline(form):
     assert crossbelt.modal_force(m=3) == 0
-    assert np.all(crossbelt.modal_mobility(OMEGA, TABLE_1, m=3) == 0)
+    assert np.all(crossbelt.modal_mobility(OMEGA, TABLE_1, m=3, form=form) == 0)
 
 
 def test_y_rotary_inertia_term_is_an_option():
     w = 2 * np.pi * 3000.0
-    k0 = belt.wavenumbers(w, TABLE_1, m=2)
-    k1 = belt.wavenumbers(w, TABLE_1, m=2, y_rotary_inertia=True)
+    k0 = belt.wavenumbers(w, TABLE_1, m=2, form="eliminated")
+    k1 = belt.wavenumbers(w, TABLE_1, m=2, form="eliminated", y_rotary_inertia=True)
     assert not np.allclose(k0, k1)
 
 
@@ -194,7 +225,7 @@ def test_the_old_name_exact_warns_and_means_eliminated():
     """form="exact" was renamed: it is a one-dimensional elimination, not the exact plate strip."""
     with pytest.warns(DeprecationWarning, match="eliminated"):
         old = crossbelt.modal_mobility(OMEGA, TABLE_1, m=2, sidewall_stiffness=5e4, form="exact")
-    assert_allclose(old, crossbelt.modal_mobility(OMEGA, TABLE_1, m=2, sidewall_stiffness=5e4))
+    assert_allclose(old, crossbelt.modal_mobility(OMEGA, TABLE_1, m=2, sidewall_stiffness=5e4, form="eliminated"))
     with pytest.raises(ValueError, match="eliminated"):  # an unknown form ("plate" is the exact strip now)
         belt.wavenumbers(OMEGA, TABLE_1, form="membrane")
 
@@ -202,19 +233,34 @@ def test_the_old_name_exact_warns_and_means_eliminated():
 def test_a_high_mode_cuts_on_above_the_rotational_wave():
     """In the eliminated form the constant term is (1 - w^2 rho I / S)(K_m - w^2 mu) / B: for m = 16 on the
     160 mm belt the mode's factor vanishes above sqrt(S / rho I), so the first zero is the rotational cut-on."""
-    f_mode, f_rot = crossbelt.cut_on_frequency(TABLE_1, m=16), crossbelt.rotational_cut_on_frequency(TABLE_1, m=16)
+    e = {"form": "eliminated"}
+    f_mode, f_rot = crossbelt.cut_on_frequency(TABLE_1, m=16, **e), crossbelt.rotational_cut_on_frequency(TABLE_1, m=16,
+                                                                                                         **e)
     assert f_mode > f_rot
     assert_allclose(f_rot, belt.rotational_cut_on(TABLE_1))
-    assert_allclose(sorted(crossbelt.cut_on_frequencies(TABLE_1, m=16)[:2]), [f_rot, f_mode], rtol=1e-9)
+    assert_allclose(sorted(crossbelt.cut_on_frequencies(TABLE_1, m=16, **e)[:2]), [f_rot, f_mode], rtol=1e-9)
     for m in range(1, 13):  # below it the mode's zero comes first, as before
-        assert_allclose(crossbelt.cut_on_frequency(TABLE_1, m=m), crossbelt.cut_on_frequencies(TABLE_1, m=m)[0],
+        assert_allclose(crossbelt.cut_on_frequency(TABLE_1, m=m, **e), crossbelt.cut_on_frequencies(TABLE_1, m=m,
+                                                                                                    **e)[0],
                         rtol=1e-9)
+
+
+def test_a_high_plate_mode_cuts_on_above_the_x_rotation():
+    """The same for the plate: for m = 16 its flexural k = 0 lies above the x-rotation sqrt(S_x / rho I_x)."""
+    cut_ons = crossbelt.cut_on_frequencies(TABLE_1, m=16, form="plate")
+    assert [c.kind for c in cut_ons][:2] == ["x-rotation", "flexural"]
+    assert_allclose(cut_ons[0].frequency, belt.rotational_cut_on(TABLE_1))
+    for m in range(1, 13):  # below it the mode's zero comes first
+        assert crossbelt.cut_on_frequencies(TABLE_1, m=m, form="plate")[0].kind == "flexural"
 
 
 # ---------------------------------------------------- m keyword-only; the old positional calls for one release
 @pytest.mark.parametrize("old, new", [
     (lambda: crossbelt.cut_on_frequency(TABLE_1, 2), lambda: crossbelt.cut_on_frequency(TABLE_1, m=2)),
-    (lambda: crossbelt.cut_on_frequencies(TABLE_1, 2), lambda: crossbelt.cut_on_frequencies(TABLE_1, m=2)),
+    (lambda: crossbelt.cut_on_frequencies(TABLE_1, 2, form="eliminated"),
+     lambda: crossbelt.cut_on_frequencies(TABLE_1, m=2, form="eliminated")),
+    (lambda: [c.frequency for c in crossbelt.cut_on_frequencies(TABLE_1, 2)],
+     lambda: [c.frequency for c in crossbelt.cut_on_frequencies(TABLE_1, m=2)]),
     (lambda: crossbelt.rotational_cut_on_frequency(TABLE_1, 2, form="paper"),
      lambda: crossbelt.rotational_cut_on_frequency(TABLE_1, m=2, form="paper")),
     (lambda: crossbelt.cut_on_frequency_formula(TABLE_1, 4), lambda: crossbelt.cut_on_frequency_formula(TABLE_1, m=4)),
@@ -357,8 +403,9 @@ def test_plate_m2_has_the_three_cut_ons_of_issue_13():
     assert cut_ons[2].frequency > pole > cut_ons[1].frequency
     assert crossbelt.cut_on_frequency(b, m=2, form="plate") == cut_ons[0].frequency
     assert crossbelt.rotational_cut_on_frequency(b, m=2, form="plate") == cut_ons[1].frequency
-    # the other forms keep their return type, an array of frequencies
-    assert isinstance(crossbelt.cut_on_frequencies(b, m=2), np.ndarray)
+    # the other forms keep their return type, an array of frequencies; the default is the plate's
+    assert isinstance(crossbelt.cut_on_frequencies(b, m=2, form="eliminated"), np.ndarray)
+    assert crossbelt.cut_on_frequencies(b, m=2) == cut_ons
 
 
 @pytest.mark.parametrize("m", [1, 2, 4, 6])
@@ -468,7 +515,7 @@ def test_bad_twist_stiffness_names_it(bad):
 
 def test_twist_needs_the_plate_form_and_a_finite_shear():
     with pytest.raises(ValueError, match="twist_stiffness"):
-        crossbelt.cut_on_frequencies(TABLE_1, m=2, twist_stiffness=1.0)
+        crossbelt.cut_on_frequencies(TABLE_1, m=2, twist_stiffness=1.0, form="eliminated")
     with pytest.raises(ValueError, match="shear_stiffness_y"):
         crossbelt.plate_wavenumbers(OMEGA, replace(TABLE_1, shear_stiffness_y=np.inf), m=2, twist_stiffness=1.0)
 

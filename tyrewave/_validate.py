@@ -151,6 +151,10 @@ def wavenumber(k, *, name="kx"):
 #: exact orthotropic Mindlin plate strip.
 BELT_FORMS = ("eliminated", "paper", "plate")
 
+#: The default form (tyrewave 0.2): the exact plate strip, which for m = 0 is "eliminated"
+#: (the reason is in :mod:`tyrewave.crossbelt`).
+DEFAULT_BELT_FORM = "plate"
+
 
 def belt_form(form):
     """The belt's dispersion form, ``"eliminated"``, ``"paper"`` or ``"plate"``; ``"exact"``, an old name, warns.
@@ -179,6 +183,27 @@ def belt_form(form):
     if form not in BELT_FORMS:
         raise ValueError(f"form must be one of {BELT_FORMS}, got {form!r}")
     return form
+
+
+def plate_without_y_rotary_inertia(y_rotary_inertia):
+    """Refuse P1's y rotary inertia option with ``form="plate"`` (the default form), which keeps rho I_y exactly.
+
+    Parameters
+    ----------
+    y_rotary_inertia : bool
+        The option of :func:`tyrewave.foundation.modal_stiffness`; True raises a ValueError that names it and
+        the forms it applies to.
+
+    Returns
+    -------
+    bool
+        False (the only value the plate accepts).
+    """
+    if y_rotary_inertia:
+        raise ValueError("y_rotary_inertia applies to the forms 'eliminated' and 'paper'; form='plate' (the default) "
+                         "keeps rho I_y exactly (y_rotary_inertia must be False, or pass form='eliminated' or "
+                         "form='paper')")
+    return False
 
 
 def keyword_only(name, legacy):

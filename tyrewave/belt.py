@@ -59,7 +59,7 @@ CharacteristicWavenumbers = namedtuple(
 CharacteristicWavenumbers.__doc__ = """k_t, k_b, k_s, k_c of P1 (11)-(14) [rad/m], outgoing roots."""
 
 
-def _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia=False, form="eliminated"):
+def _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia=False, form="plate"):
     """Stiffness per area under the belt and its omega-slope: 2 K_s / b for m = 0 (P1 (9), (46)),
     plus the cross-belt stiffness of mode m (P1 (39)-(44), or the plate's K_y for form="plate") [N/m^3]."""
     return modal_stiffness(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, y_rotary_inertia=y_rotary_inertia,
@@ -102,7 +102,7 @@ def characteristic_wavenumbers(omega, belt):
     return CharacteristicWavenumbers(k_t, k_b, k_s, k_c)
 
 
-def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""Coefficients of the dispersion relation ``a k^4 + b k^2 + c = 0``, P1 (17), corrected: see errata P1-eq17-sign.
 
     With ``Phi = N_x/S_x``, ``chi = N_x/B_x``, the characteristic wavenumbers (11)-(14) and the
@@ -183,7 +183,7 @@ def _quadratic_roots(a, b, c):
     return np.where(swap, r2, r1), np.where(swap, r1, r2)
 
 
-def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""Root 1 and root 2 of the belt's dispersion relation, P1 (17), corrected: see errata P1-eq17-sign.
 
     The roots ``k^2`` of ``a k^4 + b k^2 + c = 0`` (:func:`dispersion_coefficients`),
@@ -349,7 +349,7 @@ def rotation_ratio(omega, belt, k):
     return -1j * k / (1.0 + s * (B * k**2 - w**2 * belt.rotary_inertia))
 
 
-def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""The two waves a line force per width at x = 0 radiates into x > 0, P1 (23)-(34).
 
     The velocity amplitudes of P1 (34):
@@ -389,7 +389,7 @@ def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminat
     return k, V
 
 
-def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""Velocity at x per line force per width at x = 0, P1 (34) [m s^-1 / (N m^-1)].
 
     .. math::
@@ -446,7 +446,7 @@ def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="elim
     return Y
 
 
-def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""Input mobility per width of a line force on the belt, P1 (34) at x = 0 [m s^-1 / (N m^-1)].
 
     .. math::

@@ -114,12 +114,18 @@ class Options:
         The straightened sidewall's forms (:func:`tyrewave.sidewall.straight_stiffness`):
         ``"paper"`` takes P2 section 3 as printed, the oblique waves' ``i omega^2 mu_s / k'``
         of (57), (62) among them, to show what the printed forms change.
+    form : {"plate", "eliminated", "paper"}
+        The belt's dispersion form for a mode m > 0 (:func:`tyrewave.belt.dispersion_coefficients`):
+        ``"plate"`` (default), the exact plate strip, the package's default (:mod:`tyrewave.crossbelt` says
+        why); for m = 0 all three are the same belt on the sidewalls. ``method="integral"`` solves the belt's
+        own equations, so it takes ``"plate"`` or ``"eliminated"``.
     """
 
     model: str = "switch"
     belt_wave_speed: float | None = None
     bending: bool = True
     sidewall_form: str = "exact"
+    form: str = _validate.DEFAULT_BELT_FORM
 
     def __post_init__(self):
         if self.model not in MODELS:
@@ -129,6 +135,7 @@ class Options:
             raise ValueError(f"belt_wave_speed must be a positive, finite speed [m/s] or None, got {c!r}")
         if self.sidewall_form not in ("exact", "paper"):
             raise ValueError(f"sidewall_form must be 'exact' or 'paper', got {self.sidewall_form!r}")
+        object.__setattr__(self, "form", _validate.belt_form(self.form))
 
 
 def at_pressure(belt, sidewall, pressure):
@@ -232,8 +239,8 @@ def _above(w, belt, sidewall, m, opt, kx=None):
         kx = w / opt.belt_wave_speed
         return straight(w, kx), kx
     def waves(w, q):
-        return _belt.wavenumbers(w, belt, m=m, sidewall_stiffness=straight(w, q))
-    k_free = _belt.wavenumbers(w, belt, m=m)[..., 0]  # the free belt's wave to start from
+        return _belt.wavenumbers(w, belt, m=m, sidewall_stiffness=straight(w, q), form=opt.form)
+    k_free = _belt.wavenumbers(w, belt, m=m, form=opt.form)[..., 0]  # the free belt's wave to start from
     # a mode below its cut-on (root 1 decays faster than it turns) moves in phase along the belt
     # over its decay length, as at its cut-on (k = 0): the sidewall is taken at k_x = 0 there
     travelling = np.abs(k_free.imag) <= np.abs(k_free.real)
@@ -377,7 +384,7 @@ def sidewall_stiffness(omega, belt, sidewall, *, m=0, kx=None, **options):
         ring frequency [rad/m], real (0: the belt moving in phase, as under a
         pad or at a cut-on); by default the belt wave's own (see :class:`Options`).
     **options
-        ``model``, ``belt_wave_speed``, ``bending``, ``sidewall_form``: see :class:`Options`;
+        ``model``, ``belt_wave_speed``, ``bending``, ``sidewall_form``, ``form``: see :class:`Options`;
         any other keyword is a ValueError that names it and these.
 
     Returns
@@ -417,7 +424,7 @@ def wavenumbers(omega, belt, sidewall, *, m=0, **options):
     m : int, optional
         Cross-belt mode order, >= 0 (0, the default: the line-excited belt).
     **options
-        ``model``, ``belt_wave_speed``, ``bending``, ``sidewall_form``: see :class:`Options`;
+        ``model``, ``belt_wave_speed``, ``bending``, ``sidewall_form``, ``form``: see :class:`Options`;
         any other keyword is a ValueError that names it and these.
 
     Returns
@@ -426,8 +433,9 @@ def wavenumbers(omega, belt, sidewall, *, m=0, **options):
         Root 1 (``k[..., 0]``, the travelling wave above the cut-on) and root 2
         (``k[..., 1]``, the near field) [rad/m], outgoing roots (``Im k <= 0``).
     """
-    Ks = _solve(omega, belt, sidewall, m, _options(options, "wavenumbers"))[0]
-    return _belt.wavenumbers(omega, belt, m=m, sidewall_stiffness=Ks)
+    opt = _options(options, "wavenumbers")
+    return _belt.wavenumbers(omega, belt, m=m, sidewall_stiffness=_solve(omega, belt, sidewall, m, opt)[0],
+                             form=opt.form)
 
 
 METHODS = ("roots", "integral")
@@ -461,12 +469,12 @@ def _integral_mobility_at(w, belt, sidewall, m, xs, opt):
     ``w(x) = (1 / pi) int_0^inf cos(k x) / D(k) dk`` per unit p.
     """
     B, sx, N = belt_moduli(belt)
-    k1 = float(np.abs(_belt.wavenumbers(w, belt, m=m)[0]))
+    k1 = float(np.abs(_belt.wavenumbers(w, belt, m=m, form=opt.form)[0]))
     k = np.concatenate([np.linspace(0.0, _K_LINEAR * k1, _N_LINEAR, endpoint=False),
                         np.geomspace(_K_LINEAR * k1, _K_MAX * k1, _N_TAIL)])
     Ks = _passive(_sidewall.straight_stiffness(np.full(k.shape, w), sidewall, kx=k, bending=opt.bending,
                                                form=opt.sidewall_form)[0])
-    K, _ = modal_stiffness(np.full(k.shape, w), belt, m=m, sidewall_stiffness=Ks)
+    K, _ = modal_stiffness(np.full(k.shape, w), belt, m=m, sidewall_stiffness=Ks, form=opt.form)
     R = B * k**2 - w**2 * belt.rotary_inertia
     D = k**2 * R / (1 + sx * R) + N * k**2 - w**2 * belt.mass_per_area + K
     f = 1.0 / D
@@ -513,7 +521,7 @@ def transfer_mobility(omega, belt, sidewall, x, *, m=0, method="roots", **option
         solution above the ring frequency, some 20 ms a frequency. Below the
         ring frequency the sidewall does not depend on k and both are (34).
     **options
-        ``model``, ``belt_wave_speed`` (only with ``"roots"``), ``bending``, ``sidewall_form``:
+        ``model``, ``belt_wave_speed`` (only with ``"roots"``), ``bending``, ``sidewall_form``, ``form``:
         see :class:`Options`; any other keyword is a ValueError that names it and these.
 
     Returns
@@ -534,15 +542,19 @@ def _mobility(omega, belt, sidewall, m, xs, method, opt):
     if method not in METHODS:
         raise ValueError(f"method must be one of {METHODS}, got {method!r}")
     if method == "roots":
-        return _roots_mobility(omega, belt, m, xs, _solve(omega, belt, sidewall, m, opt)[0])
+        return _roots_mobility(omega, belt, m, xs, _solve(omega, belt, sidewall, m, opt)[0], opt.form)
     if opt.belt_wave_speed is not None:
         raise ValueError("belt_wave_speed applies to method='roots'; the integral takes the sidewall at every k")
+    if opt.form == "paper":
+        raise ValueError("method='integral' solves the belt's equations (P1 (3)-(7)): form must be 'plate' or "
+                         "'eliminated', got 'paper'")
     return _integral_mobility_spectrum(omega, belt, sidewall, m, xs, opt)
 
 
-def _roots_mobility(omega, belt, m, xs, Ks):
+def _roots_mobility(omega, belt, m, xs, Ks, form):
     """P1 (34), (47)-(49) with the roots of mode m on the given K_s, at the distances xs: omega.shape + (len(xs),)."""
-    return np.stack([_crossbelt.modal_mobility(omega, belt, x, m=m, sidewall_stiffness=Ks) for x in xs], axis=-1)
+    return np.stack([_crossbelt.modal_mobility(omega, belt, x, m=m, sidewall_stiffness=Ks, form=form) for x in xs],
+                    axis=-1)
 
 
 def _integral_mobility_spectrum(omega, belt, sidewall, m, xs, opt):
@@ -554,7 +566,8 @@ def _integral_mobility_spectrum(omega, belt, sidewall, m, xs, opt):
     out = np.empty(w.shape + (len(xs),), dtype=complex)
     below = ~above
     if np.any(below):  # the curved sidewall does not depend on k: (34) is exact
-        out[below] = _roots_mobility(w[below], belt, m, xs, _sidewall.dynamic_stiffness(w[below], sidewall))
+        out[below] = _roots_mobility(w[below], belt, m, xs, _sidewall.dynamic_stiffness(w[below], sidewall),
+                                     opt.form)
     flat = out.reshape(-1, len(xs))
     for i in np.flatnonzero(above.ravel()):
         flat[i] = _integral_mobility_at(float(w.ravel()[i]), belt, sidewall, m, xs, opt)
@@ -580,7 +593,7 @@ def input_mobility(omega, belt, sidewall, *, m=0, method="roots", **options):
     method : {"roots", "integral"}, optional
         As for :func:`transfer_mobility`; ``"roots"`` by default.
     **options
-        ``model``, ``belt_wave_speed`` (only with ``"roots"``), ``bending``, ``sidewall_form``:
+        ``model``, ``belt_wave_speed`` (only with ``"roots"``), ``bending``, ``sidewall_form``, ``form``:
         see :class:`Options`; any other keyword is a ValueError that names it and these.
 
     Returns
@@ -668,7 +681,7 @@ def cut_on_frequencies(belt, sidewall, *, m=0, f_max=2.0e4, first=False, **optio
     first : bool
         Stop at the first root.
     **options
-        ``model``, ``belt_wave_speed``, ``bending``, ``sidewall_form``: see :class:`Options`
+        ``model``, ``belt_wave_speed``, ``bending``, ``sidewall_form``, ``form``: see :class:`Options`
         (without ``belt_wave_speed`` the sidewall is taken at k_x = 0, the self-consistent
         trace wavenumber at a cut-on); any other keyword is a ValueError that names it and these.
 
@@ -685,7 +698,7 @@ def cut_on_frequencies(belt, sidewall, *, m=0, f_max=2.0e4, first=False, **optio
         w = 2 * np.pi * np.atleast_1d(np.asarray(f, dtype=float))
         # k_x = 0 at a cut-on; with a belt wave speed, _above takes k_x = omega / c_x
         Ks, _ = _solve(w, b, s, m, opt, kx=None if opt.belt_wave_speed is not None else np.zeros(w.shape))
-        return np.real(_belt.dispersion_coefficients(w, b, m=m, sidewall_stiffness=Ks.real)[2])
+        return np.real(_belt.dispersion_coefficients(w, b, m=m, sidewall_stiffness=Ks.real, form=opt.form)[2])
 
     f = np.geomspace(0.5, f_max, 6000)
     c = const(f)
@@ -716,7 +729,7 @@ def cut_on_frequency(belt, sidewall, *, m=0, **options):
         Cross-belt mode order, >= 0 (0 by default).
     **options
         ``f_max`` [Hz] as for :func:`cut_on_frequencies`, and the options ``model``,
-        ``belt_wave_speed``, ``bending``, ``sidewall_form`` (:class:`Options`), passed on to
+        ``belt_wave_speed``, ``bending``, ``sidewall_form``, ``form`` (:class:`Options`), passed on to
         it; any other keyword is a ValueError that names it and these.
 
     Returns
@@ -744,7 +757,7 @@ def belt_sidewall_resonance(belt, sidewall, **options):
         The sidewall of P2 (:class:`tyrewave.parameters.Sidewall`), e.g. ``SIDEWALL_TABLE_1``.
     **options
         ``f_max`` [Hz] and the options ``model``, ``belt_wave_speed``, ``bending``,
-        ``sidewall_form`` (:class:`Options`), as for :func:`cut_on_frequency`; any other
+        ``sidewall_form``, ``form`` (:class:`Options`), as for :func:`cut_on_frequency`; any other
         keyword is a ValueError that names it and these.
 
     Returns
@@ -818,7 +831,7 @@ def attenuation(omega, belt, sidewall, *, distance=None, method="integral", **op
         (the coupled chapter compares them), so the exact integral is the
         default; ``"roots"`` is the fast approximation the explorers use.
     **options
-        ``model``, ``belt_wave_speed`` (only with ``"roots"``), ``bending``, ``sidewall_form``:
+        ``model``, ``belt_wave_speed`` (only with ``"roots"``), ``bending``, ``sidewall_form``, ``form``:
         see :class:`Options`; any other keyword is a ValueError that names it and these.
 
     Returns
@@ -854,7 +867,7 @@ def band_attenuation(belt, sidewall, f_low, f_high, *, n=60, **kwargs):
         Number of frequencies f_j, geometrically spaced from f_low to f_high; 60 by default.
     **kwargs
         ``distance`` and ``method`` as for :func:`attenuation`, and the options ``model``,
-        ``belt_wave_speed`` (only with ``method="roots"``), ``bending``, ``sidewall_form``
+        ``belt_wave_speed`` (only with ``method="roots"``), ``bending``, ``sidewall_form``, ``form``
         (:class:`Options`); any other keyword is a ValueError that names it and these.
 
     Returns
@@ -1090,7 +1103,7 @@ def input_accelerance(omega, belt, sidewall, *, pad_mass=PAD_MASS, pad_diameter=
         Diameter b_p of the pad [m], > 0; the rig's :data:`PAD_DIAMETER` = 0.15 m by default.
     **options
         ``method`` as for :func:`input_mobility`, and the options ``model``, ``belt_wave_speed``
-        (only with ``method="roots"``), ``bending``, ``sidewall_form`` (:class:`Options`); any
+        (only with ``method="roots"``), ``bending``, ``sidewall_form``, ``form`` (:class:`Options`); any
         other keyword is a ValueError that names it and these.
 
     Returns

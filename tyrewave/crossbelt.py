@@ -149,7 +149,7 @@ def modal_force(*, m):
 
 
 @_validate.keyword_only("m", ("belt", "m"))
-def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False, f_max=2.0e4,
+def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False, f_max=2.0e4,
                        twist_stiffness=0.0):
     r"""Frequencies [Hz] where a lossless root of mode m passes through k = 0, ascending.
 
@@ -204,9 +204,7 @@ def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_
     """
     D = _validate.twist_stiffness(twist_stiffness)
     if _validate.belt_form(form) == "plate":
-        if y_rotary_inertia:
-            raise ValueError("y_rotary_inertia applies to the forms 'eliminated' and 'paper'; form='plate' keeps "
-                             "rho I_y exactly (y_rotary_inertia must be False)")
+        _validate.plate_without_y_rotary_inertia(y_rotary_inertia)
         return _plate_cut_ons(belt, _validate.mode_order(m), float(np.real(sidewall_stiffness)), D, f_max)
     if D:
         raise ValueError(f"twist_stiffness applies to form='plate' only, got {twist_stiffness!r} with form={form!r}")
@@ -270,8 +268,9 @@ def _mode_factor_zeros(belt, m, kwargs, f_max=2.0e4):
     ks = float(np.real(kwargs.get("sidewall_stiffness", 0.0)))
     yr = kwargs.get("y_rotary_inertia", False)
     def g(f):
-        return np.real(modal_stiffness(2 * np.pi * np.asarray(f, dtype=float), lossless, m=m, sidewall_stiffness=ks,
-                                       y_rotary_inertia=yr)[0]) - (2 * np.pi * np.asarray(f)) ** 2 * belt.mass_per_area
+        w = 2 * np.pi * np.asarray(f, dtype=float)
+        K = modal_stiffness(w, lossless, m=m, sidewall_stiffness=ks, y_rotary_inertia=yr, form="eliminated")[0]
+        return np.real(K) - w**2 * belt.mass_per_area
     return _sign_changes(g, kwargs.get("f_max", f_max))
 
 
@@ -281,7 +280,7 @@ def _factored(kwargs):
     With ``y_rotary_inertia`` K_m itself carries ``rho I_y mu omega^4 / S_y``, and for m = 0 the constant
     term becomes a square that touches zero without changing sign (no rotational cut-on).
     """
-    return (_validate.belt_form(kwargs.get("form", "eliminated")) == "eliminated"
+    return (_validate.belt_form(kwargs.get("form", _validate.DEFAULT_BELT_FORM)) == "eliminated"
             and not kwargs.get("y_rotary_inertia", False))
 
 
@@ -324,7 +323,7 @@ def cut_on_frequency(belt, *, m, **kwargs):
     m = _validate.mode_order(m)
     if m == 0 and not np.any(np.real(kwargs.get("sidewall_stiffness", 0.0))):
         return 0.0
-    if _validate.belt_form(kwargs.get("form", "eliminated")) == "plate":
+    if _validate.belt_form(kwargs.get("form", _validate.DEFAULT_BELT_FORM)) == "plate":
         return _plate_kind(cut_on_frequencies(belt, m=m, **kwargs), "flexural")
     f = _mode_factor_zeros(belt, m, kwargs) if _factored(kwargs) else cut_on_frequencies(belt, m=m, **kwargs)
     return float(f[0]) if f.size else np.nan
@@ -367,7 +366,7 @@ def rotational_cut_on_frequency(belt, *, m, **kwargs):
         form); NaN where the constant term only touches zero.
     """
     m = _validate.mode_order(m)
-    if _validate.belt_form(kwargs.get("form", "eliminated")) == "plate":
+    if _validate.belt_form(kwargs.get("form", _validate.DEFAULT_BELT_FORM)) == "plate":
         return _plate_kind(cut_on_frequencies(belt, m=m, **kwargs), "x-rotation")
     if _factored(kwargs):
         return float(_belt.rotational_cut_on(belt))
@@ -423,7 +422,7 @@ def cut_on_frequency_formula(belt, *, m):
 
 
 @_validate.keyword_only("m", ("omega", "belt", "m", "x"))
-def modal_mobility(omega, belt, x=0.0, *, m, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def modal_mobility(omega, belt, x=0.0, *, m, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""Modal mobility per width of mode m for a point force on the midline, P1 (47)-(49).
 
     The mode's modal force (49) times its line-force mobility, P1 (34) with the roots of mode m
@@ -462,7 +461,7 @@ def modal_mobility(omega, belt, x=0.0, *, m, sidewall_stiffness=0.0, form="elimi
 
 
 @_validate.keyword_only("m_max", ("omega", "belt", "m_max", "x"))
-def point_mobility_terms(omega, belt, x=0.0, *, m_max, sidewall_stiffness=0.0, form="eliminated"):
+def point_mobility_terms(omega, belt, x=0.0, *, m_max, sidewall_stiffness=0.0, form="plate"):
     """The terms of the point mobility at (x, 0) of a point force at (0, 0), m = 0, 2, ..., m_max, P1 (42), (47)-(49).
 
     Term m is :func:`modal_mobility` divided by the width, ``w_dot_m(x) / F_0``; odd modes vanish
@@ -490,7 +489,7 @@ def point_mobility_terms(omega, belt, x=0.0, *, m_max, sidewall_stiffness=0.0, f
     ])
 
 
-def point_mobility(omega, belt, x=0.0, *, m_max=40, sidewall_stiffness=0.0, form="eliminated", tail=True):
+def point_mobility(omega, belt, x=0.0, *, m_max=40, sidewall_stiffness=0.0, form="plate", tail=True):
     r"""Mobility of the belt to a point force on its midline, the sum over modes, P1 section 4, (42) and (47)-(49).
 
     .. math::
@@ -514,21 +513,30 @@ def point_mobility(omega, belt, x=0.0, *, m_max=40, sidewall_stiffness=0.0, form
     tail : bool, optional
         Add the sum of the modes above m_max from their asymptote (True by default). A mode of
         high order is far below its cut-on (the cut-ons grow with m): a stiffness-controlled,
-        evanescent local deformation of the belt on the foundation B'_y k_y^4, whose input
-        mobility falls as k_y^-2, so the terms fall as A / m^2 and the neglected tail is
-        ``A / (2 (m_max + 1))`` with ``A = term(m_max) m_max^2``. Only meaningful at x = 0 (away
-        from the force the terms fall off exponentially and the tail is negligible; it is then
-        left out).
+        evanescent local deformation of the belt on the foundation B'_y k_y^4 (``"eliminated"``,
+        ``"paper"``), whose input mobility falls as k_y^-2, so the terms fall as A / m^2 and the
+        neglected tail is ``A / (2 (m_max + 1))`` with ``A = term(m_max) m_max^2``. Only meaningful
+        at x = 0 (away from the force the terms fall off exponentially and the tail is negligible;
+        it is then left out). The plate's foundation is shear-limited, ``K_y -> S_y k_y^2`` for
+        ``B_y k_y^2 >> S_y``: its terms fall as 1 / m and the sum at the force grows as ln m_max
+        without bound (a point load on a shear-deformable plate has an infinite deflection under
+        it), so with ``form="plate"`` at x = 0 there is no tail to add: ``tail=True`` raises a
+        ValueError there (pass ``tail=False`` for the truncated sum, or a one-dimensional form).
 
     Returns
     -------
     ndarray of complex
         ``w_dot(x, 0) / F_0`` [m s^-1 / N], of the broadcast shape of omega and x.
     """
+    at_force = np.all(np.asarray(x) == 0)
+    if tail and at_force and _validate.belt_form(form) == "plate":
+        raise ValueError("tail=True at the force (x = 0) needs terms that fall as 1/m^2; the plate's (form='plate', "
+                         "the default) fall as 1/m and their sum grows as ln m_max: pass tail=False for the "
+                         "truncated sum, or form='eliminated' or form='paper'")
     terms = point_mobility_terms(omega, belt, x, m_max=m_max, sidewall_stiffness=sidewall_stiffness, form=form)
     total = terms.sum(axis=0)
     M = m_max - (m_max % 2)
-    if tail and M > 0 and np.all(np.asarray(x) == 0):
+    if tail and M > 0 and at_force:
         total = total + terms[-1] * M**2 / (2.0 * (M + 1))
     return total
 

@@ -113,7 +113,7 @@ def sidewall_modal_stiffness(belt, sidewall_stiffness, *, m):
 
 
 @_validate.keyword_only("m", ("omega", "belt", "m"))
-def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=False, form="eliminated"):
+def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=False, form="plate"):
     r"""Foundation stiffness per area that mode m puts under the belt, and its slope, P1 (39)-(40) and (44).
 
     P1 (44), corrected: see errata P1-eq44-sidewall-sign (the sidewalls' term moves to the left
@@ -174,9 +174,7 @@ def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=
     B, s, N = cross_moduli(belt)
     mu, rhoI = belt.mass_per_area, belt.rotary_inertia_y
     if _validate.belt_form(form) == "plate":
-        if y_rotary_inertia:
-            raise ValueError("y_rotary_inertia applies to the forms 'eliminated' and 'paper'; form='plate' keeps "
-                             "rho I_y exactly (y_rotary_inertia must be False)")
+        _validate.plate_without_y_rotary_inertia(y_rotary_inertia)
         # K_y = k_y^2 A / (1 + s_y A) + N_y k_y^2, A = B_y k_y^2 - rho I_y omega^2 (S_y A / (S_y + A))
         A = B * ky**2 - rhoI * w**2
         K = ky**2 * A / (1.0 + s * A) + N * ky**2 + sidewall_modal_stiffness(belt, sidewall_stiffness, m=m)
