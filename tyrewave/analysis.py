@@ -6,7 +6,7 @@ a root with ``Re k > 0`` travels towards +x, and ``|Im k|`` is its decay per met
 
 import numpy as np
 
-__all__ = ["travelling", "geometric_mean", "band_centre"]
+__all__ = ["travelling", "geometric_mean", "band_centre", "local_maxima"]
 
 
 def travelling(k):
@@ -61,3 +61,27 @@ def band_centre(f_low, f_high):
     if not 0 < f_low <= f_high:
         raise ValueError(f"the band needs 0 < f_low <= f_high [Hz], got {f_low!r} and {f_high!r}")
     return float(np.sqrt(f_low * f_high))
+
+
+
+def local_maxima(x, values):
+    """Where the modulus of a sampled curve has an interior local maximum (a hump or a peak).
+
+    Parameters
+    ----------
+    x : array_like of float
+        The abscissae (e.g. frequency [Hz]), ascending, at least 3.
+    values : array_like
+        The curve at x, real or complex (its modulus is taken).
+
+    Returns
+    -------
+    ndarray of float
+        The x of every sample larger than both its neighbours, ascending, in x's unit; empty if the
+        modulus has no interior maximum (it rises or falls throughout).
+    """
+    x = np.asarray(x, dtype=float)
+    v = np.abs(np.asarray(values))
+    if x.ndim != 1 or x.size < 3 or v.shape != x.shape or np.any(np.diff(x) <= 0):
+        raise ValueError("x must be ascending with at least 3 samples, and values of its shape")
+    return x[1:-1][(v[1:-1] > v[:-2]) & (v[1:-1] > v[2:])]

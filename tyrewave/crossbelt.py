@@ -21,12 +21,28 @@ sidewalls' modal stiffness ``2 K_s / b`` for m = 0 and ``4 K_s / b`` for m > 0
 (P1 (46)). Mode m is then the belt of P1 section 2 on the foundation K_m:
 its dispersion relation is P1 (44) and its response to a line force is P1 (34)
 with its own roots (P1 section 4: "the substitution of the mode m axial
-wavenumber"). P1 (44) adds K_m to the constant term only; the package's
-default ``form="eliminated"`` carries it through the elimination of the rotation
+wavenumber"). P1 (44) adds K_m to the constant term only (``form="paper"``);
+``form="eliminated"`` carries it through the elimination of the rotation
 as for the sidewall of P1 (9) (see :func:`tyrewave.belt.dispersion_coefficients`),
-so that m = 0 is exactly the one-dimensional belt; ``form="paper"`` is (44).
-Either is a one-dimensional reduction of the plate strip, not its exact
-solution (the old name ``form="exact"`` warns and means ``"eliminated"``).
+so that m = 0 is exactly the one-dimensional belt. Either is a one-dimensional
+reduction of the plate strip, not its exact solution (the old name
+``form="exact"`` warns and means ``"eliminated"``).
+
+The default form
+----------------
+For m > 0 the default is ``form="plate"`` (tyrewave 0.2; before, ``"eliminated"``):
+the exact orthotropic Mindlin strip below, reduced with P1's own mode shapes
+(42), which are exact under guided edges (``w_y = 0``, ``psi_y = 0`` at
+``y = +-b/2``). It is the plate P1 section 4 describes, solved without
+approximation, and it costs what the one-dimensional forms cost
+(benchmarks/bench_plate.py). For m = 0 it is identical to ``"eliminated"``.
+Over 10 Hz - 10 kHz the one-dimensional forms' roots differ from the plate's by
+tens of per cent RMS for m = 2 - 6, most near the pole of K_y (2 - 3 kHz for
+m = 2), where the plate's y-rotation resonates: the crossbelt chapter computes
+the differences. ``"eliminated"`` and ``"paper"`` stay available by name. Two
+consequences of the plate to know: :func:`cut_on_frequencies` returns
+:class:`CutOn` tuples (frequency and kind) for it, and its point mobility at the
+force has no finite sum (:func:`point_mobility`).
 
 The exact plate strip
 ---------------------
@@ -72,6 +88,7 @@ __all__ = [
     "cut_on_frequency",
     "rotational_cut_on_frequency",
     "cut_on_frequency_formula",
+    "y_rotation_pole_frequency",
     "modal_mobility",
     "point_mobility",
     "point_mobility_terms",
@@ -419,6 +436,39 @@ def cut_on_frequency_formula(belt, *, m):
     C = b.bending_stiffness_y * (1 + phi_y) * ky**4 + b.tension_y * ky**2
     w2 = C / Bq if A == 0 else (Bq - np.sqrt(Bq**2 - 4 * A * C)) / (2 * A)
     return float(np.sqrt(w2) / (2 * np.pi))
+
+
+def y_rotation_pole_frequency(belt, *, m):
+    r"""The pole of the plate's foundation K_y of mode m [Hz], lossless: the y-rotation of a cross-section at w = 0.
+
+    .. math::
+
+        f_p = \frac{1}{2\pi}\sqrt{\frac{S_y + B_y k_y^2}{\rho I_y}}, \quad k_y = \frac{m\pi}{b}
+
+    (:func:`tyrewave.foundation.modal_stiffness` with ``form="plate"``). Just below it K_y is large and
+    negative (mass-like), just above large and positive; the plate's y-rotation k = 0 frequency
+    (:func:`cut_on_frequencies`) lies above it.
+
+    Parameters
+    ----------
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`); uses S_y, B_y, rho I_y and b (loss factors ignored).
+    m : int
+        Cross-belt mode order, an integer ``>= 1`` (keyword).
+
+    Returns
+    -------
+    float
+        f_p [Hz]; ``inf`` for S_y = inf or rho I_y = 0.
+    """
+    m = _validate.mode_order(m)
+    if m == 0:
+        raise ValueError("m must be >= 1 for the pole of K_y (mode 0 has no psi_y), got 0")
+    if np.isinf(belt.shear_stiffness_y) or belt.rotary_inertia_y == 0:
+        return np.inf
+    ky = cross_wavenumber(belt, m=m)
+    return float(np.sqrt((belt.shear_stiffness_y + belt.bending_stiffness_y * ky**2) / belt.rotary_inertia_y)
+                 / (2 * np.pi))
 
 
 @_validate.keyword_only("m", ("omega", "belt", "m", "x"))

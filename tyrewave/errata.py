@@ -20,6 +20,8 @@ _F_TB, _F_BS = (crossover_frequencies(TABLE_1)[k] for k in ("tension-bending", "
 #: the m = 6 cut-on without and with it [Hz] (P1-eq44-sidewall-sign).
 _S17 = with_table_1_bending(SIDEWALL_TABLE_1)
 _F_OWN, _F_RING = _sidewall.own_resonance(_S17), _sidewall.ring_frequency(_S17)
+_F_ROT = _crossbelt.rotational_cut_on_frequency(TABLE_1, m=0)
+_F_YROT_M2 = next(c.frequency for c in _crossbelt.cut_on_frequencies(TABLE_1, m=2) if c.kind == "y-rotation")
 _F6_FREE, _F6_HELD = _crossbelt.cut_on_frequency(TABLE_1, m=6), _coupled.cut_on_frequency(TABLE_1, _S17, m=6)
 
 
@@ -57,7 +59,8 @@ ERRATA = (
         r"$-K\omega^2\rho I/(B_xS_x)$), vanish for a belt rigid in shear. On the static stiffness of P2's preset "
         r"sidewall ($K/S_x$ about 100 m$^{-2}$) they move root 1 "
         "by about 6 % at 100 Hz and by less than 1 % from 1 kHz up; P1 computes no belt on a "
-        "sidewall. The package implements the derived form and offers the paper's as form='paper'.",
+        "sidewall. The package implements the derived form (for a mode m > 0 its default, the exact plate strip, "
+        "carries its foundation K_y in the same way) and offers the paper's as form='paper'.",
         "tests/test_derivations.py::test_paper_form_misses_the_foundation_coupling_terms",
     ),
     Erratum(
@@ -159,7 +162,10 @@ ERRATA = (
         r"two-dimensional equation (44) gives if the term $-\rho I_yk_{sy}^2$ of $\mu'$ (39) is kept, which the "
         r"text says is omitted: with $S_y = S_x$ and $\rho I_y = \rho I_x$ it doubles $k_{sx}^2k_{cx}^2$, and the "
         r"cut-on falls to $\frac{1}{2\pi}\sqrt{S_x/(2\rho I)}$ = 1541 Hz for $m = 0$ and 1660 Hz for $m = 2$ (the "
-        "'slightly higher' $m = 2$ of Figure 10). The figures seem to have been computed with that term.",
+        "'slightly higher' $m = 2$ of Figure 10). The figures seem to have been computed with that term. The exact "
+        "plate strip (the package's default form for $m > 0$) keeps the rotational (x-rotation) cut-on at "
+        rf"{_F_ROT / 1e3:.2f} kHz for every $m$; the $m = 2$ wave that Figure 10 draws is its y-rotation-coupled "
+        rf"cut-on, at {_F_YROT_M2 / 1e3:.2f} kHz without that term, where (44) as printed puts it too.",
         "tests/test_errata.py::test_the_papers_rotational_cut_on_needs_the_dropped_term",
     ),
     Erratum(

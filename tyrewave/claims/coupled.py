@@ -52,7 +52,9 @@ def cut_on_150():
     300.0, "Hz", Kind.ABOUT, ABOUT,
     how="first lossless m = 2 cut-on with K_s at k_x = 0; the range of three cut-ons read as its ends",
     note="Without a sidewall m = 2 cuts on at {m2_free:.0f} Hz with the preset's N_y = 2e4 N/m (P1 Figure 10); "
-         "300 Hz needs N_y = {Ny_for_300:.2g} N/m (P1-4-m2-cut-on). The thin-plate sidewall is past its own "
+         "300 Hz needs N_y = {Ny_for_300:.2g} N/m (P1-4-m2-cut-on). P2's 'bending wave' cuts on at the plate's "
+         "flexural k = 0, the first root in every form; the plate's x- and y-rotations of m = 2 lie above "
+         "{f_rot:.3g kHz}. The thin-plate sidewall is past its own "
          "resonance there, a mass on the belt's edges, and lowers it a little; P1 Table 1's B_s = {Bs_table:.0f} "
          "N m would raise it to {m2_table:.0f} Hz.",
     cause="open",

@@ -360,10 +360,12 @@ explanation(
 explanation(
     "rotational-cut-on", "the rotational cut-on",
     "The rotational wave (root 2) cuts on where the constant term of P1 (17) vanishes, at sqrt(S / rho I) / 2 pi "
-    "= {f_rot:.3g kHz} with Table 1's 1 kHz shear stiffness S = 3e5 N/m. With the cross-belt stiffness "
-    "carried through the elimination of the rotation (the package's form) the cut-on is the same for every m and "
-    "every foundation. P1's 1.5 kHz would need S = {S_for_1500:.2g} N/m, below all three of Table 1's values; it "
-    "is what P1 (44) gives if the term of mu' (39) that the paper says it drops is kept: {f_rot_mu:.0f} Hz for m "
-    "= 0 and {f_rot_mu_m2:.0f} Hz for m = 2. P1 (44) as printed, without that term, puts m = 2 at "
-    "{f_rot_44:.3g kHz} (see the errata, P1-fig4-cut-on).",
+    "= {f_rot:.3g kHz} with Table 1's 1 kHz shear stiffness S = 3e5 N/m: the rotation psi_x resonating against "
+    "the shear. In the exact plate strip (the package's default form for m > 0), as in the eliminated form, this "
+    "x-rotation cut-on is the same for every m and every foundation: at k = 0 nothing across the width acts on "
+    "psi_x. A plate mode m > 0 has a second one, the y-rotation psi_y coupled with w, above the pole of K_y; P1 "
+    "(44) as printed keeps that one and not the x-rotation, and puts it where the plate does ({f_rot_44:.4g kHz} "
+    "for m = 2, the plate {f_yrot_m2:.4g kHz}). P1's 1.5 kHz would need S = {S_for_1500:.2g} N/m, below all "
+    "three of Table 1's values; it is what P1 (44) gives if the term of mu' (39) that the paper says it drops is "
+    "kept: {f_rot_mu:.0f} Hz for m = 0 and {f_rot_mu_m2:.0f} Hz for m = 2 (see the errata, P1-fig4-cut-on).",
 )
