@@ -3,7 +3,8 @@
 Times the plate's vectorised closed form (a quadratic in k^2 at each omega, P1 section 4 with the
 foundation K_y(omega)) against the one-dimensional forms over the 2000-point frequency axis of
 bench_belt.py, and the three-root-pair form with twist (companion eigenvalues). Then prints how far
-the one-dimensional forms ("eliminated", the default, and "paper", P1 (44)) are from the plate over
+the one-dimensional forms ("eliminated", the default before tyrewave 0.2, and "paper", P1 (44)) are from the
+plate (the default since) over
 10 Hz - 10 kHz for m = 2, 4, 6: the largest relative difference of the wavenumbers (the two roots
 matched to the plate's, so that a label swap is not counted) and of the modal input mobility, as
 an RMS and a maximum over the band and over four sub-bands.
@@ -14,6 +15,7 @@ import timeit
 import numpy as np
 
 from tyrewave import TABLE_1, belt, crossbelt
+from tyrewave.analysis import matched_difference
 
 F = np.geomspace(10, 1e4, 2000)
 OMEGA = 2 * np.pi * F
@@ -22,16 +24,6 @@ BANDS = ((10, 1e3), (1e3, 2e3), (2e3, 3e3), (3e3, 1e4), (10, 1e4))
 
 def best(stmt, number):
     return min(timeit.repeat(stmt, number=number, repeat=5)) / number
-
-
-def matched_difference(k, k_plate):
-    """Per frequency, max over the two roots of |k - k_plate| / |k_plate|, roots paired to minimise it."""
-    def rel(a, b):
-        return np.abs(a - b) / np.abs(b)
-
-    same = np.maximum(rel(k[:, 0], k_plate[:, 0]), rel(k[:, 1], k_plate[:, 1]))
-    swapped = np.maximum(rel(k[:, 1], k_plate[:, 0]), rel(k[:, 0], k_plate[:, 1]))
-    return np.minimum(same, swapped)
 
 
 def speed():
@@ -44,7 +36,7 @@ def speed():
     t3 = best(lambda: crossbelt.plate_wavenumbers(OMEGA, TABLE_1, m=2, twist_stiffness=1.0), 10)
     print(f"2000 frequencies, m = 2, plate with twist (3 root pairs): {t3 * 1e3:7.2f} ms")
     t_c = best(lambda: crossbelt.cut_on_frequencies(TABLE_1, m=2, form="plate"), 200)
-    t_e = best(lambda: crossbelt.cut_on_frequencies(TABLE_1, m=2), 5)
+    t_e = best(lambda: crossbelt.cut_on_frequencies(TABLE_1, m=2, form="eliminated"), 5)
     print(f"cut-ons m = 2: plate (closed form) {t_c * 1e6:7.1f} us, eliminated (search) {t_e * 1e3:7.2f} ms")
 
 

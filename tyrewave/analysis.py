@@ -6,7 +6,7 @@ a root with ``Re k > 0`` travels towards +x, and ``|Im k|`` is its decay per met
 
 import numpy as np
 
-__all__ = ["travelling", "geometric_mean", "band_centre", "local_maxima"]
+__all__ = ["travelling", "geometric_mean", "band_centre", "local_maxima", "matched_difference"]
 
 
 def travelling(k):
@@ -85,3 +85,28 @@ def local_maxima(x, values):
     if x.ndim != 1 or x.size < 3 or v.shape != x.shape or np.any(np.diff(x) <= 0):
         raise ValueError("x must be ascending with at least 3 samples, and values of its shape")
     return x[1:-1][(v[1:-1] > v[:-2]) & (v[1:-1] > v[2:])]
+
+
+def matched_difference(k, k_ref):
+    """Per frequency, the larger relative difference of two root pairs, the roots paired to make it smallest.
+
+    Parameters
+    ----------
+    k, k_ref : array_like of complex, shape (n, 2)
+        Root 1 and root 2 [rad/m] at n frequencies, e.g. of two forms of :func:`tyrewave.belt.wavenumbers`;
+        k_ref the reference, none zero.
+
+    Returns
+    -------
+    ndarray of float, shape (n,)
+        ``max_j |k_j - k_ref,j| / |k_ref,j|`` [-] with the pairing (same or swapped labels) that gives the
+        smaller value, so that a swap of the labels root 1 / root 2 is not counted as a difference.
+    """
+    k, k_ref = np.asarray(k, dtype=complex), np.asarray(k_ref, dtype=complex)
+
+    def rel(a, b):
+        return np.abs(a - b) / np.abs(b)
+
+    same = np.maximum(rel(k[:, 0], k_ref[:, 0]), rel(k[:, 1], k_ref[:, 1]))
+    swapped = np.maximum(rel(k[:, 1], k_ref[:, 0]), rel(k[:, 0], k_ref[:, 1]))
+    return np.minimum(same, swapped)
