@@ -106,8 +106,8 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="p
     r"""Coefficients of the dispersion relation ``a k^4 + b k^2 + c = 0``, P1 (17), corrected: see errata P1-eq17-sign.
 
     With ``Phi = N_x/S_x``, ``chi = N_x/B_x``, the characteristic wavenumbers (11)-(14) and the
-    foundation per area K (``2 K_s / b`` for m = 0, P1 (9); the mode's K_m for m > 0), the
-    default ``form="eliminated"`` is
+    foundation per area K (``2 K_s / b`` for m = 0, P1 (9); the mode's K_m for m > 0),
+    ``form="eliminated"`` is
 
     .. math::
 
@@ -115,12 +115,12 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="p
         b = \chi - (1 + \Phi) k_{cx}^2 - k_{sx}^2 + \frac{K}{S_x}, \quad
         c = -(k_{bx}^4 - k_{sx}^2 k_{cx}^2) + \frac{K}{B_x}\left(1 - \frac{\omega^2\rho I}{S_x}\right)
 
-    and ``form="paper"`` drops ``K / S_x`` from b and ``-K omega^2 rho I / (B_x S_x)`` from c
-    (P1 (10), (17) and (44) keep the foundation in the constant term only). ``form="plate"`` is the
-    exact orthotropic Mindlin plate strip under P1's mode shapes (42): the same a, b, c as
-    ``"eliminated"`` with the plate's foundation ``K = K_y(omega) + K_s,m``
-    (:func:`tyrewave.foundation.modal_stiffness`), for psi_y eliminated from the plate's 3x3 system
-    leaves exactly the Timoshenko belt in x on that foundation (:func:`tyrewave.derivations.plate_reduction`).
+    and ``form="paper"`` drops ``K / S_x`` from b and ``-K omega^2 rho I / (B_x S_x)`` from c (P1 (10), (17) and
+    (44) keep the foundation in the constant term only). ``form="plate"``, the default
+    (:mod:`tyrewave.crossbelt` says why), is the exact orthotropic Mindlin plate strip under P1's mode shapes
+    (42): the same a, b, c as ``"eliminated"`` with the plate's foundation ``K = K_y(omega) + K_s,m``
+    (:func:`tyrewave.foundation.modal_stiffness`), for psi_y eliminated from the plate's 3x3 system leaves
+    exactly the Timoshenko belt in x on that foundation (:func:`tyrewave.derivations.plate_reduction`).
 
     Parameters
     ----------
@@ -128,12 +128,12 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="p
         As for :func:`wavenumbers` (omega [rad/s] ``>= 0``, m an integer ``>= 0``, K_s [N/m^2]
         with ``Im K_s >= 0``).
     form : {"eliminated", "paper", "plate"}, optional
-        ``"eliminated"`` (default): the relation that follows from P1 (3)-(7) with the
+        ``"eliminated"``: the relation that follows from P1 (3)-(7) with the
         foundation of (9), the bending rotation eliminated (for a cross-belt mode m > 0 the
         mode's foundation K_m carried through the same one-dimensional elimination: not the
         exact plate), errata P1-eq10-foundation. ``"paper"``: P1 (17) with its constant term's
-        sign corrected, the foundation only in the constant term. ``"plate"``: the exact plate
-        strip (above; without twist stiffness, see :func:`tyrewave.crossbelt.plate_wavenumbers`);
+        sign corrected, the foundation only in the constant term. ``"plate"`` (default since tyrewave 0.2): the
+        exact plate strip (above; without twist stiffness, see :func:`tyrewave.crossbelt.plate_wavenumbers`);
         for m = 0 it is ``"eliminated"``. ``"exact"``, the old name of ``"eliminated"``, still works
         with a DeprecationWarning.
 

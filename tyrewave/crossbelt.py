@@ -170,18 +170,19 @@ def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="plate", y_rotar
                        twist_stiffness=0.0):
     r"""Frequencies [Hz] where a lossless root of mode m passes through k = 0, ascending.
 
-    P1 (44), corrected: see errata P1-eq44-sidewall-sign (and, in the default eliminated form,
+    P1 (44), corrected: see errata P1-eq44-sidewall-sign (and, in the eliminated form,
     P1-eq10-foundation).
 
-    Found from the dispersion relation itself (:func:`tyrewave.belt.dispersion_coefficients`):
-    the frequencies at which its constant term c (the product of the two roots k^2, times a)
-    changes sign, bracketed on a logarithmic axis of 4000 points from 0.1 Hz to ``f_max`` and
-    refined with scipy.optimize.brentq. For m > 0 the first is the cut-on of the mode (root 1
-    starts to propagate) and the second the cut-on of its rotational wave (root 2); for m = 0
-    without sidewall root 1 propagates from 0 Hz and the only one is the rotational cut-on.
+    In the one-dimensional forms (``"eliminated"``, ``"paper"``) found from the dispersion relation itself
+    (:func:`tyrewave.belt.dispersion_coefficients`): the frequencies at which its constant term c (the product
+    of the two roots k^2, times a) changes sign, bracketed on a logarithmic axis of 4000 points from 0.1 Hz to
+    ``f_max`` and refined with scipy.optimize.brentq. For m > 0 the first is the cut-on of the mode (root 1
+    starts to propagate) and the second the cut-on of its rotational wave (root 2); for m = 0 without sidewall
+    root 1 propagates from 0 Hz and the only one is the rotational cut-on.
 
-    With ``form="plate"`` every k = 0 frequency of the exact plate strip in closed form, each with its
-    kind: the zeros of the 3x3 determinant at k = 0 (:func:`tyrewave.derivations.plate_cut_ons`),
+    With ``form="plate"``, the default, every k = 0 frequency of the exact plate strip in closed form, each
+    with its kind (a tuple of :class:`CutOn`, not an array: the call without ``form`` returns it since
+    tyrewave 0.2): the zeros of the 3x3 determinant at k = 0 (:func:`tyrewave.derivations.plate_cut_ons`),
 
     .. math::
 
@@ -305,11 +306,11 @@ def _factored(kwargs):
 def cut_on_frequency(belt, *, m, **kwargs):
     r"""Cut-on frequency of mode m [Hz]: where its lossless root 1 passes through k = 0.
 
-    P1 (44), corrected: see errata P1-eq44-sidewall-sign (and P1-eq10-foundation for the default
+    P1 (44), corrected: see errata P1-eq44-sidewall-sign (and P1-eq10-foundation for the
     eliminated form).
 
-    0 for m = 0 without a sidewall (the tension wave propagates from 0 Hz); with a sidewall, the
-    belt/sidewall resonance. In the (default) eliminated form the constant term of the
+    0 for m = 0 without a sidewall (the tension wave propagates from 0 Hz); with a sidewall, the belt/sidewall
+    resonance. In the eliminated form, and in the plate (the default) with K_m -> K_y, the constant term of the
     dispersion relation factors as
 
     .. math::
@@ -357,7 +358,7 @@ def rotational_cut_on_frequency(belt, *, m, **kwargs):
 
     P1 (44), corrected: see errata P1-eq44-sidewall-sign.
 
-    In the eliminated form (the default) it is the zero of the other factor of the constant term
+    In the eliminated form it is the zero of the other factor of the constant term
     (see :func:`cut_on_frequency`), the same for every m:
 
     .. math::

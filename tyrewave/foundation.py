@@ -159,8 +159,8 @@ def modal_stiffness(omega, belt, *, m, sidewall_stiffness=0.0, y_rotary_inertia=
         ``rho I_y mu_x omega^4 / S_y`` to K_m); False by default. Not with ``form="plate"``, which keeps
         rho I_y exactly (``ValueError``).
     form : {"eliminated", "paper", "plate"}, optional
-        ``"eliminated"`` (default) and ``"paper"`` share P1's K_m (they differ in how it enters the
-        dispersion relation, :func:`tyrewave.belt.dispersion_coefficients`); ``"plate"``: the exact
+        ``"eliminated"`` and ``"paper"`` share P1's K_m (they differ in how it enters the
+        dispersion relation, :func:`tyrewave.belt.dispersion_coefficients`); ``"plate"`` (default): the exact
         plate's K_y(omega) above.
 
     Returns
