@@ -59,7 +59,7 @@ CharacteristicWavenumbers = namedtuple(
 CharacteristicWavenumbers.__doc__ = """k_t, k_b, k_s, k_c of P1 (11)-(14) [rad/m], outgoing roots."""
 
 
-def _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia=False, form="eliminated"):
+def _foundation(w, belt, m, sidewall_stiffness, y_rotary_inertia=False, form="plate"):
     """Stiffness per area under the belt and its omega-slope: 2 K_s / b for m = 0 (P1 (9), (46)),
     plus the cross-belt stiffness of mode m (P1 (39)-(44), or the plate's K_y for form="plate") [N/m^3]."""
     return modal_stiffness(w, belt, m=m, sidewall_stiffness=sidewall_stiffness, y_rotary_inertia=y_rotary_inertia,
@@ -102,12 +102,12 @@ def characteristic_wavenumbers(omega, belt):
     return CharacteristicWavenumbers(k_t, k_b, k_s, k_c)
 
 
-def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""Coefficients of the dispersion relation ``a k^4 + b k^2 + c = 0``, P1 (17), corrected: see errata P1-eq17-sign.
 
     With ``Phi = N_x/S_x``, ``chi = N_x/B_x``, the characteristic wavenumbers (11)-(14) and the
-    foundation per area K (``2 K_s / b`` for m = 0, P1 (9); the mode's K_m for m > 0), the
-    default ``form="eliminated"`` is
+    foundation per area K (``2 K_s / b`` for m = 0, P1 (9); the mode's K_m for m > 0),
+    ``form="eliminated"`` is
 
     .. math::
 
@@ -115,12 +115,12 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="e
         b = \chi - (1 + \Phi) k_{cx}^2 - k_{sx}^2 + \frac{K}{S_x}, \quad
         c = -(k_{bx}^4 - k_{sx}^2 k_{cx}^2) + \frac{K}{B_x}\left(1 - \frac{\omega^2\rho I}{S_x}\right)
 
-    and ``form="paper"`` drops ``K / S_x`` from b and ``-K omega^2 rho I / (B_x S_x)`` from c
-    (P1 (10), (17) and (44) keep the foundation in the constant term only). ``form="plate"`` is the
-    exact orthotropic Mindlin plate strip under P1's mode shapes (42): the same a, b, c as
-    ``"eliminated"`` with the plate's foundation ``K = K_y(omega) + K_s,m``
-    (:func:`tyrewave.foundation.modal_stiffness`), for psi_y eliminated from the plate's 3x3 system
-    leaves exactly the Timoshenko belt in x on that foundation (:func:`tyrewave.derivations.plate_reduction`).
+    and ``form="paper"`` drops ``K / S_x`` from b and ``-K omega^2 rho I / (B_x S_x)`` from c (P1 (10), (17) and
+    (44) keep the foundation in the constant term only). ``form="plate"``, the default
+    (:mod:`tyrewave.crossbelt` says why), is the exact orthotropic Mindlin plate strip under P1's mode shapes
+    (42): the same a, b, c as ``"eliminated"`` with the plate's foundation ``K = K_y(omega) + K_s,m``
+    (:func:`tyrewave.foundation.modal_stiffness`), for psi_y eliminated from the plate's 3x3 system leaves
+    exactly the Timoshenko belt in x on that foundation (:func:`tyrewave.derivations.plate_reduction`).
 
     Parameters
     ----------
@@ -128,12 +128,12 @@ def dispersion_coefficients(omega, belt, *, m=0, sidewall_stiffness=0.0, form="e
         As for :func:`wavenumbers` (omega [rad/s] ``>= 0``, m an integer ``>= 0``, K_s [N/m^2]
         with ``Im K_s >= 0``).
     form : {"eliminated", "paper", "plate"}, optional
-        ``"eliminated"`` (default): the relation that follows from P1 (3)-(7) with the
+        ``"eliminated"``: the relation that follows from P1 (3)-(7) with the
         foundation of (9), the bending rotation eliminated (for a cross-belt mode m > 0 the
         mode's foundation K_m carried through the same one-dimensional elimination: not the
         exact plate), errata P1-eq10-foundation. ``"paper"``: P1 (17) with its constant term's
-        sign corrected, the foundation only in the constant term. ``"plate"``: the exact plate
-        strip (above; without twist stiffness, see :func:`tyrewave.crossbelt.plate_wavenumbers`);
+        sign corrected, the foundation only in the constant term. ``"plate"`` (default since tyrewave 0.2): the
+        exact plate strip (above; without twist stiffness, see :func:`tyrewave.crossbelt.plate_wavenumbers`);
         for m = 0 it is ``"eliminated"``. ``"exact"``, the old name of ``"eliminated"``, still works
         with a DeprecationWarning.
 
@@ -183,7 +183,7 @@ def _quadratic_roots(a, b, c):
     return np.where(swap, r2, r1), np.where(swap, r1, r2)
 
 
-def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def wavenumbers(omega, belt, *, m=0, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""Root 1 and root 2 of the belt's dispersion relation, P1 (17), corrected: see errata P1-eq17-sign.
 
     The roots ``k^2`` of ``a k^4 + b k^2 + c = 0`` (:func:`dispersion_coefficients`),
@@ -349,7 +349,7 @@ def rotation_ratio(omega, belt, k):
     return -1j * k / (1.0 + s * (B * k**2 - w**2 * belt.rotary_inertia))
 
 
-def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""The two waves a line force per width at x = 0 radiates into x > 0, P1 (23)-(34).
 
     The velocity amplitudes of P1 (34):
@@ -389,7 +389,7 @@ def line_force_waves(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminat
     return k, V
 
 
-def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""Velocity at x per line force per width at x = 0, P1 (34) [m s^-1 / (N m^-1)].
 
     .. math::
@@ -446,7 +446,7 @@ def transfer_mobility(omega, belt, x, *, m=0, sidewall_stiffness=0.0, form="elim
     return Y
 
 
-def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def input_mobility(omega, belt, *, m=0, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""Input mobility per width of a line force on the belt, P1 (34) at x = 0 [m s^-1 / (N m^-1)].
 
     .. math::

@@ -21,12 +21,28 @@ sidewalls' modal stiffness ``2 K_s / b`` for m = 0 and ``4 K_s / b`` for m > 0
 (P1 (46)). Mode m is then the belt of P1 section 2 on the foundation K_m:
 its dispersion relation is P1 (44) and its response to a line force is P1 (34)
 with its own roots (P1 section 4: "the substitution of the mode m axial
-wavenumber"). P1 (44) adds K_m to the constant term only; the package's
-default ``form="eliminated"`` carries it through the elimination of the rotation
+wavenumber"). P1 (44) adds K_m to the constant term only (``form="paper"``);
+``form="eliminated"`` carries it through the elimination of the rotation
 as for the sidewall of P1 (9) (see :func:`tyrewave.belt.dispersion_coefficients`),
-so that m = 0 is exactly the one-dimensional belt; ``form="paper"`` is (44).
-Either is a one-dimensional reduction of the plate strip, not its exact
-solution (the old name ``form="exact"`` warns and means ``"eliminated"``).
+so that m = 0 is exactly the one-dimensional belt. Either is a one-dimensional
+reduction of the plate strip, not its exact solution (the old name
+``form="exact"`` warns and means ``"eliminated"``).
+
+The default form
+----------------
+For m > 0 the default is ``form="plate"`` (tyrewave 0.2; before, ``"eliminated"``):
+the exact orthotropic Mindlin strip below, reduced with P1's own mode shapes
+(42), which are exact under guided edges (``w_y = 0``, ``psi_y = 0`` at
+``y = +-b/2``). It is the plate P1 section 4 describes, solved without
+approximation, and it costs what the one-dimensional forms cost
+(benchmarks/bench_plate.py). For m = 0 it is identical to ``"eliminated"``.
+Over 10 Hz - 10 kHz the one-dimensional forms' roots differ from the plate's by
+tens of per cent RMS for m = 2 - 6, most near the pole of K_y (2 - 3 kHz for
+m = 2), where the plate's y-rotation resonates: the crossbelt chapter computes
+the differences. ``"eliminated"`` and ``"paper"`` stay available by name. Two
+consequences of the plate to know: :func:`cut_on_frequencies` returns
+:class:`CutOn` tuples (frequency and kind) for it, and its point mobility at the
+force has no finite sum (:func:`point_mobility`).
 
 The exact plate strip
 ---------------------
@@ -72,6 +88,7 @@ __all__ = [
     "cut_on_frequency",
     "rotational_cut_on_frequency",
     "cut_on_frequency_formula",
+    "y_rotation_pole_frequency",
     "modal_mobility",
     "point_mobility",
     "point_mobility_terms",
@@ -149,22 +166,23 @@ def modal_force(*, m):
 
 
 @_validate.keyword_only("m", ("belt", "m"))
-def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False, f_max=2.0e4,
+def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False, f_max=2.0e4,
                        twist_stiffness=0.0):
     r"""Frequencies [Hz] where a lossless root of mode m passes through k = 0, ascending.
 
-    P1 (44), corrected: see errata P1-eq44-sidewall-sign (and, in the default eliminated form,
+    P1 (44), corrected: see errata P1-eq44-sidewall-sign (and, in the eliminated form,
     P1-eq10-foundation).
 
-    Found from the dispersion relation itself (:func:`tyrewave.belt.dispersion_coefficients`):
-    the frequencies at which its constant term c (the product of the two roots k^2, times a)
-    changes sign, bracketed on a logarithmic axis of 4000 points from 0.1 Hz to ``f_max`` and
-    refined with scipy.optimize.brentq. For m > 0 the first is the cut-on of the mode (root 1
-    starts to propagate) and the second the cut-on of its rotational wave (root 2); for m = 0
-    without sidewall root 1 propagates from 0 Hz and the only one is the rotational cut-on.
+    In the one-dimensional forms (``"eliminated"``, ``"paper"``) found from the dispersion relation itself
+    (:func:`tyrewave.belt.dispersion_coefficients`): the frequencies at which its constant term c (the product
+    of the two roots k^2, times a) changes sign, bracketed on a logarithmic axis of 4000 points from 0.1 Hz to
+    ``f_max`` and refined with scipy.optimize.brentq. For m > 0 the first is the cut-on of the mode (root 1
+    starts to propagate) and the second the cut-on of its rotational wave (root 2); for m = 0 without sidewall
+    root 1 propagates from 0 Hz and the only one is the rotational cut-on.
 
-    With ``form="plate"`` every k = 0 frequency of the exact plate strip in closed form, each with its
-    kind: the zeros of the 3x3 determinant at k = 0 (:func:`tyrewave.derivations.plate_cut_ons`),
+    With ``form="plate"``, the default, every k = 0 frequency of the exact plate strip in closed form, each
+    with its kind (a tuple of :class:`CutOn`, not an array: the call without ``form`` returns it since
+    tyrewave 0.2): the zeros of the 3x3 determinant at k = 0 (:func:`tyrewave.derivations.plate_cut_ons`),
 
     .. math::
 
@@ -204,9 +222,7 @@ def cut_on_frequencies(belt, *, m, sidewall_stiffness=0.0, form="eliminated", y_
     """
     D = _validate.twist_stiffness(twist_stiffness)
     if _validate.belt_form(form) == "plate":
-        if y_rotary_inertia:
-            raise ValueError("y_rotary_inertia applies to the forms 'eliminated' and 'paper'; form='plate' keeps "
-                             "rho I_y exactly (y_rotary_inertia must be False)")
+        _validate.plate_without_y_rotary_inertia(y_rotary_inertia)
         return _plate_cut_ons(belt, _validate.mode_order(m), float(np.real(sidewall_stiffness)), D, f_max)
     if D:
         raise ValueError(f"twist_stiffness applies to form='plate' only, got {twist_stiffness!r} with form={form!r}")
@@ -270,8 +286,9 @@ def _mode_factor_zeros(belt, m, kwargs, f_max=2.0e4):
     ks = float(np.real(kwargs.get("sidewall_stiffness", 0.0)))
     yr = kwargs.get("y_rotary_inertia", False)
     def g(f):
-        return np.real(modal_stiffness(2 * np.pi * np.asarray(f, dtype=float), lossless, m=m, sidewall_stiffness=ks,
-                                       y_rotary_inertia=yr)[0]) - (2 * np.pi * np.asarray(f)) ** 2 * belt.mass_per_area
+        w = 2 * np.pi * np.asarray(f, dtype=float)
+        K = modal_stiffness(w, lossless, m=m, sidewall_stiffness=ks, y_rotary_inertia=yr, form="eliminated")[0]
+        return np.real(K) - w**2 * belt.mass_per_area
     return _sign_changes(g, kwargs.get("f_max", f_max))
 
 
@@ -281,7 +298,7 @@ def _factored(kwargs):
     With ``y_rotary_inertia`` K_m itself carries ``rho I_y mu omega^4 / S_y``, and for m = 0 the constant
     term becomes a square that touches zero without changing sign (no rotational cut-on).
     """
-    return (_validate.belt_form(kwargs.get("form", "eliminated")) == "eliminated"
+    return (_validate.belt_form(kwargs.get("form", _validate.DEFAULT_BELT_FORM)) == "eliminated"
             and not kwargs.get("y_rotary_inertia", False))
 
 
@@ -289,11 +306,11 @@ def _factored(kwargs):
 def cut_on_frequency(belt, *, m, **kwargs):
     r"""Cut-on frequency of mode m [Hz]: where its lossless root 1 passes through k = 0.
 
-    P1 (44), corrected: see errata P1-eq44-sidewall-sign (and P1-eq10-foundation for the default
+    P1 (44), corrected: see errata P1-eq44-sidewall-sign (and P1-eq10-foundation for the
     eliminated form).
 
-    0 for m = 0 without a sidewall (the tension wave propagates from 0 Hz); with a sidewall, the
-    belt/sidewall resonance. In the (default) eliminated form the constant term of the
+    0 for m = 0 without a sidewall (the tension wave propagates from 0 Hz); with a sidewall, the belt/sidewall
+    resonance. In the eliminated form, and in the plate (the default) with K_m -> K_y, the constant term of the
     dispersion relation factors as
 
     .. math::
@@ -324,7 +341,7 @@ def cut_on_frequency(belt, *, m, **kwargs):
     m = _validate.mode_order(m)
     if m == 0 and not np.any(np.real(kwargs.get("sidewall_stiffness", 0.0))):
         return 0.0
-    if _validate.belt_form(kwargs.get("form", "eliminated")) == "plate":
+    if _validate.belt_form(kwargs.get("form", _validate.DEFAULT_BELT_FORM)) == "plate":
         return _plate_kind(cut_on_frequencies(belt, m=m, **kwargs), "flexural")
     f = _mode_factor_zeros(belt, m, kwargs) if _factored(kwargs) else cut_on_frequencies(belt, m=m, **kwargs)
     return float(f[0]) if f.size else np.nan
@@ -341,7 +358,7 @@ def rotational_cut_on_frequency(belt, *, m, **kwargs):
 
     P1 (44), corrected: see errata P1-eq44-sidewall-sign.
 
-    In the eliminated form (the default) it is the zero of the other factor of the constant term
+    In the eliminated form it is the zero of the other factor of the constant term
     (see :func:`cut_on_frequency`), the same for every m:
 
     .. math::
@@ -367,7 +384,7 @@ def rotational_cut_on_frequency(belt, *, m, **kwargs):
         form); NaN where the constant term only touches zero.
     """
     m = _validate.mode_order(m)
-    if _validate.belt_form(kwargs.get("form", "eliminated")) == "plate":
+    if _validate.belt_form(kwargs.get("form", _validate.DEFAULT_BELT_FORM)) == "plate":
         return _plate_kind(cut_on_frequencies(belt, m=m, **kwargs), "x-rotation")
     if _factored(kwargs):
         return float(_belt.rotational_cut_on(belt))
@@ -422,8 +439,41 @@ def cut_on_frequency_formula(belt, *, m):
     return float(np.sqrt(w2) / (2 * np.pi))
 
 
+def y_rotation_pole_frequency(belt, *, m):
+    r"""The pole of the plate's foundation K_y of mode m [Hz], lossless: the y-rotation of a cross-section at w = 0.
+
+    .. math::
+
+        f_p = \frac{1}{2\pi}\sqrt{\frac{S_y + B_y k_y^2}{\rho I_y}}, \quad k_y = \frac{m\pi}{b}
+
+    (:func:`tyrewave.foundation.modal_stiffness` with ``form="plate"``). Just below it K_y is large and
+    negative (mass-like), just above large and positive; the plate's y-rotation k = 0 frequency
+    (:func:`cut_on_frequencies`) lies above it.
+
+    Parameters
+    ----------
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`); uses S_y, B_y, rho I_y and b (loss factors ignored).
+    m : int
+        Cross-belt mode order, an integer ``>= 1`` (keyword).
+
+    Returns
+    -------
+    float
+        f_p [Hz]; ``inf`` for S_y = inf or rho I_y = 0.
+    """
+    m = _validate.mode_order(m)
+    if m == 0:
+        raise ValueError("m must be >= 1 for the pole of K_y (mode 0 has no psi_y), got 0")
+    if np.isinf(belt.shear_stiffness_y) or belt.rotary_inertia_y == 0:
+        return np.inf
+    ky = cross_wavenumber(belt, m=m)
+    return float(np.sqrt((belt.shear_stiffness_y + belt.bending_stiffness_y * ky**2) / belt.rotary_inertia_y)
+                 / (2 * np.pi))
+
+
 @_validate.keyword_only("m", ("omega", "belt", "m", "x"))
-def modal_mobility(omega, belt, x=0.0, *, m, sidewall_stiffness=0.0, form="eliminated", y_rotary_inertia=False):
+def modal_mobility(omega, belt, x=0.0, *, m, sidewall_stiffness=0.0, form="plate", y_rotary_inertia=False):
     r"""Modal mobility per width of mode m for a point force on the midline, P1 (47)-(49).
 
     The mode's modal force (49) times its line-force mobility, P1 (34) with the roots of mode m
@@ -462,7 +512,7 @@ def modal_mobility(omega, belt, x=0.0, *, m, sidewall_stiffness=0.0, form="elimi
 
 
 @_validate.keyword_only("m_max", ("omega", "belt", "m_max", "x"))
-def point_mobility_terms(omega, belt, x=0.0, *, m_max, sidewall_stiffness=0.0, form="eliminated"):
+def point_mobility_terms(omega, belt, x=0.0, *, m_max, sidewall_stiffness=0.0, form="plate"):
     """The terms of the point mobility at (x, 0) of a point force at (0, 0), m = 0, 2, ..., m_max, P1 (42), (47)-(49).
 
     Term m is :func:`modal_mobility` divided by the width, ``w_dot_m(x) / F_0``; odd modes vanish
@@ -490,7 +540,7 @@ def point_mobility_terms(omega, belt, x=0.0, *, m_max, sidewall_stiffness=0.0, f
     ])
 
 
-def point_mobility(omega, belt, x=0.0, *, m_max=40, sidewall_stiffness=0.0, form="eliminated", tail=True):
+def point_mobility(omega, belt, x=0.0, *, m_max=40, sidewall_stiffness=0.0, form="plate", tail=True):
     r"""Mobility of the belt to a point force on its midline, the sum over modes, P1 section 4, (42) and (47)-(49).
 
     .. math::
@@ -514,21 +564,30 @@ def point_mobility(omega, belt, x=0.0, *, m_max=40, sidewall_stiffness=0.0, form
     tail : bool, optional
         Add the sum of the modes above m_max from their asymptote (True by default). A mode of
         high order is far below its cut-on (the cut-ons grow with m): a stiffness-controlled,
-        evanescent local deformation of the belt on the foundation B'_y k_y^4, whose input
-        mobility falls as k_y^-2, so the terms fall as A / m^2 and the neglected tail is
-        ``A / (2 (m_max + 1))`` with ``A = term(m_max) m_max^2``. Only meaningful at x = 0 (away
-        from the force the terms fall off exponentially and the tail is negligible; it is then
-        left out).
+        evanescent local deformation of the belt on the foundation B'_y k_y^4 (``"eliminated"``,
+        ``"paper"``), whose input mobility falls as k_y^-2, so the terms fall as A / m^2 and the
+        neglected tail is ``A / (2 (m_max + 1))`` with ``A = term(m_max) m_max^2``. Only meaningful
+        at x = 0 (away from the force the terms fall off exponentially and the tail is negligible;
+        it is then left out). The plate's foundation is shear-limited, ``K_y -> S_y k_y^2`` for
+        ``B_y k_y^2 >> S_y``: its terms fall as 1 / m and the sum at the force grows as ln m_max
+        without bound (a point load on a shear-deformable plate has an infinite deflection under
+        it), so with ``form="plate"`` at x = 0 there is no tail to add: ``tail=True`` raises a
+        ValueError there (pass ``tail=False`` for the truncated sum, or a one-dimensional form).
 
     Returns
     -------
     ndarray of complex
         ``w_dot(x, 0) / F_0`` [m s^-1 / N], of the broadcast shape of omega and x.
     """
+    at_force = np.all(np.asarray(x) == 0)
+    if tail and at_force and _validate.belt_form(form) == "plate":
+        raise ValueError("tail=True at the force (x = 0) needs terms that fall as 1/m^2; the plate's (form='plate', "
+                         "the default) fall as 1/m and their sum grows as ln m_max: pass tail=False for the "
+                         "truncated sum, or form='eliminated' or form='paper'")
     terms = point_mobility_terms(omega, belt, x, m_max=m_max, sidewall_stiffness=sidewall_stiffness, form=form)
     total = terms.sum(axis=0)
     M = m_max - (m_max % 2)
-    if tail and M > 0 and np.all(np.asarray(x) == 0):
+    if tail and M > 0 and at_force:
         total = total + terms[-1] * M**2 / (2.0 * (M + 1))
     return total
 
