@@ -369,6 +369,44 @@ def test_point_force_is_the_plate_strips_modal_sum(x):
     assert np.all(np.abs(Y80 - ref) < 2e-2 * np.abs(ref).max())
 
 
+@pytest.mark.parametrize("m", [0, 2, 4])
+def test_modal_mobility_under_guided_edges_is_the_plate_strips(m):
+    """Under guided edges P1's shapes (42) are the strip's own, and SAFE's modal mobility (the load of shape psi_m,
+    the response projected on it) is P1 (47)-(49) with the plate strip's roots, crossbelt.modal_mobility
+    (form="plate"), to the mesh's accuracy: its error at 80 elements is below half the 40-to-80 difference and
+    falls at order 2 (m = 0 is held exactly by the linear elements). At the input, x = 0, as in P1 Figure 11."""
+    w = 2 * np.pi * np.geomspace(30, 3e3, 9)
+    ref = crossbelt.modal_mobility(w, TABLE_1, m=m, form="plate")
+    Y40, Y80 = (safe.modal_mobility(w, TABLE_1, m=m, elements=E) for E in (40, 80))
+    assert np.all(np.abs(Y80 - ref) <= 0.5 * np.abs(Y80 - Y40) + 1e-9 * np.abs(ref))
+    assert np.all(np.abs(Y80 - ref) <= np.abs(Y40 - ref) / 2.5 + 1e-9 * np.abs(ref))  # 4 asymptotically
+    assert np.all(np.abs(Y80 - ref) < 2e-2 * np.abs(ref).max())
+
+
+def test_modal_mobility_of_mode_zero_is_the_one_dimensional_belt():
+    """m = 0 under guided edges: a uniform line load, the width-average response, P1 (34) to round-off."""
+    w = 2 * np.pi * np.geomspace(20, 1e4, 12)
+    assert_allclose(safe.modal_mobility(w, TABLE_1, m=0, elements=10), belt.input_mobility(w, TABLE_1), rtol=1e-9)
+    assert_allclose(safe.modal_mobility(w, TABLE_1, 0.3, m=0, elements=10), belt.transfer_mobility(w, TABLE_1, 0.3),
+                    rtol=1e-9)
+
+
+@settings(max_examples=20, deadline=None)
+@given(f=st.floats(5.0, 1e4), m=st.sampled_from([0, 2, 4, 6]), loss=st.floats(0.01, 0.3),
+       twist=st.sampled_from([0.0, 3.0]), edges=st.sampled_from(["guided", "free", "pinned", 1e6, ("clamped", "free")]))
+def test_modal_input_mobility_is_passive(f, m, loss, twist, edges):
+    """With damping power flows in under the load of shape psi_m: Re (b w_dot_m(0) / F_0) >= 0 under any edges."""
+    b = replace(TABLE_1, bending_loss_factor=loss, shear_loss_factor=loss, tension_loss_factor=loss)
+    Y = safe.modal_mobility(2 * np.pi * f, b, m=m, elements=8, edges=edges, twist_stiffness=twist)
+    assert Y.real >= 0
+
+
+def test_modal_mobility_shape_contract():
+    w = 2 * np.pi * np.array([100.0, 900.0, 2e3])
+    assert safe.modal_mobility(w, TABLE_1, m=2, elements=8).shape == (3,)
+    assert safe.modal_mobility(w, TABLE_1, np.array([[0.0], [0.1]]), m=2, elements=8).shape == (2, 3)
+
+
 @pytest.mark.parametrize("edges, twist", [("guided", 0.0), ("free", 0.0), ((3e5, "clamped"), 0.0), ("free", 5.0),
                                           (1e6, 2.0)])
 def test_reciprocity(edges, twist):
@@ -451,6 +489,10 @@ def test_a_stiff_edge_spring_tends_to_the_pinned_edge_in_the_response():
     (lambda: safe.line_mobility(100.0, TABLE_1, elements=1), "elements"),
     (lambda: safe.line_mobility(100.0, TABLE_1, edges="sliding"), "edges"),
     (lambda: safe.point_mobility(100.0, TABLE_1, twist_stiffness=-1.0), "twist_stiffness"),
+    (lambda: safe.modal_mobility(100.0, TABLE_1, m=-1), "m"),
+    (lambda: safe.modal_mobility(0.0, TABLE_1, m=2), "omega"),
+    (lambda: safe.modal_mobility(100.0, TABLE_1, np.inf, m=2), "x"),
+    (lambda: safe.modal_mobility(100.0, TABLE_1, m=2, elements=1), "elements"),
 ])
 def test_forced_response_bad_input_names_the_parameter(call, name):
     with pytest.raises(ValueError, match=name):

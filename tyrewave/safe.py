@@ -163,13 +163,14 @@ from . import _validate
 from .belt import _quadratic_roots
 from .conventions import complex_modulus, outgoing_root
 from .coupled import sidewall_stiffness as _sidewall_stiffness
+from .crossbelt import modal_force as _modal_force
 from .crossbelt import mode_shape as _mode_shape
 from .foundation import belt_moduli, cross_moduli
 from .parameters import SIDEWALL_TABLE_1, TABLE_1, _check
 
 __all__ = ["EDGES", "SafeWaves", "CutOns", "mesh", "wavenumbers", "waves", "point_mobility", "line_mobility",
-           "node_weights", "mode_overlap", "mode_index", "mode_wavenumbers", "cut_on_orders", "static_sidewall_spring",
-           "cut_on_frequencies"]
+           "modal_mobility", "node_weights", "mode_overlap", "mode_index", "mode_wavenumbers", "cut_on_orders",
+           "static_sidewall_spring", "cut_on_frequencies"]
 
 #: The named edge conditions; a number or a callable is a sidewall spring on w.
 EDGES = ("guided", "free", "pinned", "clamped")
@@ -577,14 +578,15 @@ def _interpolation(y, belt, elements):
     return i, t - i
 
 
-def _forced(omega, belt, x, y, load, elements, edges, twist_stiffness):
-    """The residue sum of the module docstring: ``w_dot(x, y)`` for the nodal loads ``load(M, ...)`` [N], per
-    frequency ``(F, n)``, of a unit force."""
+def _forced(omega, belt, x, load, elements, edges, twist_stiffness, *, y=0.0, project=None):
+    """The residue sum of the module docstring for the nodal loads ``load(y_nodes, M)`` [N] of a unit force, shape
+    ``(n,)``: ``w_dot(x, y)`` at positions y across the width, or, with ``project`` (shape ``(n,)``), the
+    projection ``project @ w_dot(x)`` of the nodal velocities (y then unused)."""
     w = _validate.frequency(omega, allow_zero=False)
     xx = np.abs(_validate.position(x))
-    y = _across(y, belt, "y")
+    y = _across(y, belt, "y") if project is None else None
     _, _, k, W, V, R, Psy = _solve(w, belt, elements, edges, twist_stiffness)
-    _, M, _, G, Mr = mesh(belt, elements=elements)
+    nodes, M, _, G, Mr = mesh(belt, elements=elements)
     B, _, N = belt_moduli(belt)
     Dc = complex_modulus(_twist(twist_stiffness), belt.bending_loss_factor)
     lam = k**2
@@ -594,11 +596,16 @@ def _forced(omega, belt, x, y, load, elements, edges, twist_stiffness):
     if Dc != 0:
         d = d + Dc * np.einsum("fir,fir->fr", Psy, np.swapaxes(G, 0, 1) @ V + Mr @ Psy)
     wf = w.reshape(-1, 1)
-    amplitude = wf * np.einsum("fir,fi->fr", W, load(M, W.shape[0])) / (2 * k * d)  # (F, r)
-    shape = np.broadcast(w, xx, y).shape
-    f = np.broadcast_to(np.arange(w.size).reshape(w.shape), shape)
-    i, t = _interpolation(np.broadcast_to(y, shape), belt, M.shape[0] - 1)
-    Wy = (1 - t)[..., None] * W[f, i, :] + t[..., None] * W[f, i + 1, :]  # N(y) W_j, shape + (r,)
+    amplitude = wf * np.einsum("fir,i->fr", W, load(nodes, M)) / (2 * k * d)  # (F, r)
+    if project is None:
+        shape = np.broadcast(w, xx, y).shape
+        f = np.broadcast_to(np.arange(w.size).reshape(w.shape), shape)
+        i, t = _interpolation(np.broadcast_to(y, shape), belt, M.shape[0] - 1)
+        Wy = (1 - t)[..., None] * W[f, i, :] + t[..., None] * W[f, i + 1, :]  # N(y) W_j, shape + (r,)
+    else:
+        shape = np.broadcast(w, xx).shape
+        f = np.broadcast_to(np.arange(w.size).reshape(w.shape), shape)
+        Wy = np.einsum("i,fir->fr", project, W)[f]  # project @ W_j, shape + (r,)
     phase = np.exp(-1j * k[f] * np.broadcast_to(xx, shape)[..., None])
     return np.sum(amplitude[f] * Wy * phase, axis=-1)
 
@@ -643,11 +650,11 @@ def point_mobility(omega, belt, x=0.0, *, y=0.0, y0=0.0, elements=40, edges=DEFA
         raise ValueError(f"y0 must be one position across the belt [m], got an array of shape {y0.shape}")
     i0, t0 = _interpolation(y0, belt, _elements(elements))
 
-    def load(M, n_f):
-        F = np.zeros((n_f, M.shape[0]))
-        F[:, i0], F[:, i0 + 1] = 1 - t0, t0
+    def load(nodes, M):
+        F = np.zeros(nodes.size)
+        F[i0], F[i0 + 1] = 1 - t0, t0
         return F
-    return _forced(omega, belt, x, y, load, elements, edges, twist_stiffness)
+    return _forced(omega, belt, x, load, elements, edges, twist_stiffness, y=y)
 
 
 def line_mobility(omega, belt, x=0.0, *, y=0.0, elements=40, edges=DEFAULT_EDGES, twist_stiffness=0.0):
@@ -676,9 +683,57 @@ def line_mobility(omega, belt, x=0.0, *, y=0.0, elements=40, edges=DEFAULT_EDGES
         ``w_dot(x, y) / f`` [m s^-1 / (N m^-1)] under ``exp(+i omega t)``, as
         :func:`tyrewave.belt.input_mobility` (x = 0) and :func:`tyrewave.belt.transfer_mobility`.
     """
-    def load(M, n_f):
-        return np.broadcast_to(M.sum(axis=1), (n_f, M.shape[0]))
-    return _forced(omega, belt, x, y, load, elements, edges, twist_stiffness)
+    def load(nodes, M):
+        return M.sum(axis=1)
+    return _forced(omega, belt, x, load, elements, edges, twist_stiffness, y=y)
+
+
+def modal_mobility(omega, belt, x=0.0, *, m, elements=40, edges=DEFAULT_EDGES, twist_stiffness=0.0):
+    r"""Modal mobility per width of cross-belt mode m (SAFE): P1 (47)-(49) with the strip's own edges.
+
+    The line load ``P_m psi_m(y) delta(x)`` of P1's mode shape (42), :func:`tyrewave.crossbelt.mode_shape`, with the
+    modal force of a point force ``F_0`` on the midline, ``b P_m / F_0`` of P1 (49)
+    (:func:`tyrewave.crossbelt.modal_force`), and the response projected back on the same shape,
+    ``w_m(x) = int w psi_m dy / int psi_m^2 dy``: the residue sum of :func:`point_mobility` with the load and the
+    projection ``a = int N^T psi_m dy`` (the trapezoidal rule on the nodes, :func:`node_weights`),
+
+    .. math::
+
+        \frac{b\,\dot w_m(x)}{F_0} = \frac{b P_m}{F_0}\,\sum_j \frac{\omega}{2 k_j d_j}
+        \frac{(a^T W_j)^2}{\int \psi_m^2\,dy}\,e^{-i k_j |x|}
+
+    Under the default guided edges the shapes (42) are the strip's own and this is
+    :func:`tyrewave.crossbelt.modal_mobility` with ``form="plate"`` to mesh accuracy (the error falls as h^2);
+    for m = 0 it is the one-dimensional belt's P1 (34), :func:`tyrewave.belt.input_mobility` (x = 0), to
+    round-off. Under other edges the load of shape psi_m drives every pattern that is not orthogonal to it.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], finite and ``> 0``.
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`), as for :func:`wavenumbers`.
+    x : array_like, optional
+        Distance along the belt from the load [m], finite, broadcastable with omega; 0 (the input
+        mobility) by default.
+    m : int
+        Cross-belt mode order, an integer ``>= 0`` (keyword).
+    elements, edges, twist_stiffness
+        As for :func:`wavenumbers` (elements an integer ``>= 2``, twist_stiffness [N m] ``>= 0``).
+
+    Returns
+    -------
+    ndarray of complex, the broadcast shape of omega and x
+        ``b w_dot_m(x) / F_0`` [m s^-1 / (N m^-1)] under ``exp(+i omega t)``, as
+        :func:`tyrewave.crossbelt.modal_mobility`; ``Re >= 0`` at x = 0 for a damped strip; 0 for odd m
+        (their modal force is 0).
+    """
+    m = _validate.mode_order(m)
+    nodes = mesh(belt, elements=elements)[0]
+    psi = _mode_shape(nodes, belt, m=m)
+    a = node_weights(nodes) * psi
+    return _modal_force(m=m) * _forced(omega, belt, x, lambda *_: a, elements, edges, twist_stiffness,
+                                       project=a / (a @ psi))
 
 
 def _k0_problem(belt, mats, rigid_y, T, D):
