@@ -709,10 +709,8 @@ def modal_mobility(omega, belt, x=0.0, *, m, elements=40, edges=DEFAULT_EDGES, t
 
     Parameters
     ----------
-    omega : array_like
-        Angular frequency [rad/s], finite and ``> 0``.
-    belt : Belt
-        The belt (:class:`tyrewave.parameters.Belt`), as for :func:`wavenumbers`.
+    omega, belt
+        As for :func:`point_mobility`: angular frequency [rad/s], finite and ``> 0``; the belt.
     x : array_like, optional
         Distance along the belt from the load [m], finite, broadcastable with omega; 0 (the input
         mobility) by default.
