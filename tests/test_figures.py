@@ -167,3 +167,18 @@ def test_plate_mode_shapes_are_p1s_under_guided_edges():
     spec = plate.plate_mode_shapes(edges="guided", modes=(0, 2, 4))
     for m in (0, 2, 4):
         assert_allclose(spec.curve(f"m = {m}, SAFE").y, spec.curve(f"m = {m}, P1 (42)").y, atol=1e-6)
+
+
+def test_plate_fig11_edges_is_safe_under_the_sidewall_springs_over_the_guided_plate_strip():
+    from tyrewave import crossbelt, safe
+    from tyrewave.figures import plate
+
+    f = np.geomspace(100.0, 3000.0, 5)
+    w = 2 * np.pi * f
+    spec = plate.plate_fig11_edges(f=f, modes=(0, 2), elements=12)
+    ks = safe.static_sidewall_spring(TABLE_1)
+    for m in (0, 2):
+        assert_allclose(spec.curve(f"m = {m}, SAFE").y,
+                        np.abs(safe.modal_mobility(w, TABLE_1, m=m, elements=12, edges=(ks, ks))))
+        assert_allclose(spec.curve(f"m = {m}, plate (guided)").y,
+                        np.abs(crossbelt.modal_mobility(w, TABLE_1, m=m, form="plate")))

@@ -27,7 +27,7 @@ from .dispersion import p1_fig4, p1_fig6
 from .equations_of_motion import FIG3_WAVES, element_forces, p1_fig3
 from .measurement import p1_fig13, p1_fig15
 from .mobility import p1_fig8
-from .plate import plate_dispersion, plate_fig10, plate_fig10_edges, plate_mode_shapes
+from .plate import plate_dispersion, plate_fig10, plate_fig10_edges, plate_fig11_edges, plate_mode_shapes
 from .regimes import model_schematic
 from .render import render, save, show, write_csv
 from .sidewall_dynamic import p2_fig11, p2_fig12, p2_fig14, p2_fig15, paper_stiffness, sidewall_stiffness_spectrum
@@ -61,4 +61,5 @@ __all__ = [
     "sidewall_stiffness_spectrum", "coupled_sidewall_stiffness", "p2_fig17", "p2_fig18", "coupled_mobility",
     "coupled_methods", "p2_fig20", "p2_fig21", "p2_fig22", "p2_fig23", "p2_fig24", "p2_fig25", "p2_attenuation",
     "p2_hub", "tyre_transmission", "plate_dispersion", "plate_mode_shapes", "plate_fig10", "plate_fig10_edges",
+    "plate_fig11_edges",
 ]

@@ -15,10 +15,10 @@ from .. import belt as _belt
 from .. import crossbelt as _crossbelt
 from .. import safe as _safe
 from ..parameters import TABLE_1
-from ._spec import DASHED, SOLID, Curve, FigureSpec, register, spectrum_axis, style
+from ._spec import DASHED, MODE_STYLES, SHORT_DASH, SOLID, Curve, FigureSpec, register, spectrum_axis, style
 from .crossbelt import mode_roots
 
-__all__ = ["FORMS", "plate_dispersion", "plate_mode_shapes", "plate_fig10", "plate_fig10_edges"]
+__all__ = ["FORMS", "plate_dispersion", "plate_mode_shapes", "plate_fig10", "plate_fig10_edges", "plate_fig11_edges"]
 
 #: The three closed forms of mode m, as (form, legend name, line grey, line width): the plate strip, P1 (44)
 #: and the one-dimensional elimination (drawn wide and light, under the others).
@@ -168,3 +168,41 @@ def plate_fig10_edges(belt=TABLE_1, f=None, *, edges=None, modes=(0, 2, 4, 6), e
         curves += mode_roots(_safe.mode_wavenumbers(wv, belt, m=m), m)
     return FigureSpec("plate-P1-10-edges", "Real wavenumber roots of the belt held by sidewall springs (SAFE)",
                       "frequency_Hz", f, tuple(curves), "Frequency [Hz]", "Re k [rad/m]", ylim=(0.1, 1000.0))
+
+
+@register("plate-P1-11-edges")
+def plate_fig11_edges(belt=TABLE_1, f=None, *, edges=None, modes=(0, 2, 4, 6), elements=40):
+    """P1 Figure 11 by SAFE under the tyre's edges: the modal input mobility per width ``b w_dot_m(0) / F_0``.
+
+    Parameters
+    ----------
+    belt, f
+        As for :func:`plate_fig10` (the belt; frequencies [Hz] > 0, 10 Hz - 10 kHz at 200 points by default).
+    edges : optional
+        SAFE's edges (:func:`tyrewave.safe.modal_mobility`); None (default) for the sidewall spring
+        :func:`tyrewave.safe.static_sidewall_spring` on both edges, rotation free.
+    modes : sequence of int, optional
+        Mode orders m >= 0: the load of P1's shape (42) and the response projected on it.
+    elements : int, optional
+        SAFE's elements across the width, ``>= 2``; 40 by default.
+
+    Returns
+    -------
+    FigureSpec
+        ``|b w_dot_m(0) / F_0|`` [m s^-1 / (N m^-1)] against frequency [Hz], per mode: SAFE under the edges (the
+        mode's line style and grey, P1 Figure 11's) over the plate strip between guided edges,
+        :func:`tyrewave.crossbelt.modal_mobility` with ``form="plate"`` (the same line style, wide and light).
+    """
+    f = spectrum_axis(f, n=200)
+    w = 2 * np.pi * f
+    edges = _safe.static_sidewall_spring(belt) if edges is None else edges
+    curves = []
+    for m in modes:
+        ls, grey = MODE_STYLES.get(m, (SHORT_DASH, "0.5"))
+        curves += [Curve(f"m = {m}, plate (guided)", "m/s/(N/m)",
+                         np.abs(_crossbelt.modal_mobility(w, belt, m=m, form="plate")), style(ls, "0.75", 3.0)),
+                   Curve(f"m = {m}, SAFE", "m/s/(N/m)",
+                         np.abs(_safe.modal_mobility(w, belt, m=m, elements=elements, edges=edges)), style(ls, grey))]
+    return FigureSpec("plate-P1-11-edges", "Modal input mobility per width of the belt held by sidewall springs (SAFE)",
+                      "frequency_Hz", f, tuple(curves), "Frequency [Hz]",
+                      "Mobility per width [m s$^{-1}$ / (N m$^{-1}$)]", ylim=(1e-7, 1e-2))
