@@ -1,6 +1,7 @@
 """Figure specs, rendering, CSV export and the command line."""
 
 import csv
+import functools
 
 import numpy as np
 import pytest
@@ -9,10 +10,14 @@ from numpy.testing import assert_allclose
 from tyrewave import TABLE_1, belt, figures
 from tyrewave.__main__ import main
 
+#: Each registered figure built once per test process at its defaults (the SAFE figures take tens of seconds);
+#: the specs are frozen and no test changes them.
+default_figure = functools.lru_cache(maxsize=None)(figures.figure)
+
 
 @pytest.mark.parametrize("fig_id", sorted(figures.FIGURES))
 def test_every_figure_has_curves_on_its_axis(fig_id):
-    spec = figures.figure(fig_id)
+    spec = default_figure(fig_id)
     assert spec.id == fig_id
     for c in spec.curves:
         assert c.y.shape == spec.x.shape
@@ -87,7 +92,7 @@ def test_every_figure_is_registered_once_in_its_chapter():
     order = [toc.index(f"book/{c}\n") for c in chapters]
     assert order == sorted(order)
     for fig_id, entry in figures.REGISTRY.items():
-        built = figures.figure(fig_id)
+        built = default_figure(fig_id)
         assert built.id == fig_id
         assert isinstance(built, figures.FigureSpec if entry.exportable else figures.Drawing)
 
@@ -100,7 +105,7 @@ def test_an_id_registers_once():
 
 @pytest.mark.parametrize("fig_id", sorted(figures.DRAWINGS))
 def test_drawings_render_with_their_alt_text(fig_id):
-    drawing = figures.figure(fig_id)
+    drawing = default_figure(fig_id)
     fig = figures.render(drawing)
     assert len(fig.axes) == len(drawing.panels)
     assert len(drawing.alt) > 40  # says what is drawn
@@ -110,7 +115,7 @@ def test_drawings_render_with_their_alt_text(fig_id):
 @pytest.mark.parametrize("fig_id", sorted(figures.FIGURES))
 def test_curves_survive_a_greyscale_print(fig_id):
     """Black and greys only, and no two curves of a panel with the same line style and grey."""
-    spec = figures.figure(fig_id)
+    spec = default_figure(fig_id)
     for panel in range(spec.panels):
         styles = [(str(c.style.get("linestyle")), str(c.style.get("color"))) for c in spec.curves if c.panel == panel]
         for _, colour in styles:
