@@ -26,7 +26,7 @@ COVERED = [
     "tyrewave.sidewall", "tyrewave.coupled", "tyrewave.belt", "tyrewave.crossbelt", "tyrewave.foundation",
     "tyrewave.conventions", "tyrewave.parameters", "tyrewave.measurement", "tyrewave.derivations",
     "tyrewave.audit", "tyrewave.report", "tyrewave.analysis", "tyrewave._validate", "tyrewave.figures",
-    "tyrewave.widgets", "tyrewave.claims", "tyrewave.__main__", "tyrewave.safe",
+    "tyrewave.widgets", "tyrewave.claims", "tyrewave.__main__", "tyrewave.safe", "tyrewave.ring",
 ]
 
 #: Modules with no public function (data and classes only): when one gains a function, it moves to COVERED.

@@ -10,7 +10,8 @@ architecture); the checks and the presentation (``claims``, ``errata``, ``audit`
 
 import importlib
 
-from . import analysis, belt, conventions, coupled, crossbelt, foundation, measurement, parameters, sidewall
+from . import (analysis, belt, conventions, coupled, crossbelt, foundation, measurement, parameters, ring,
+               sidewall)
 from .parameters import (BAR, P1_TEST_TYRE, SIDEWALL_FIG7, SIDEWALL_TABLE_1, TABLE_1, Belt, Sidewall,
                          belt_tension_from_pressure)
 
@@ -19,7 +20,7 @@ _LAZY = ("audit", "claims", "derivations", "errata", "figures", "report", "widge
 
 __all__ = ["BAR", "TABLE_1", "P1_TEST_TYRE", "SIDEWALL_TABLE_1", "SIDEWALL_FIG7", "Belt", "Sidewall", "belt",
            "belt_tension_from_pressure", "analysis", "conventions", "coupled", "crossbelt", "foundation", "measurement",
-           "parameters", "sidewall", *_LAZY]
+           "parameters", "ring", "sidewall", *_LAZY]
 __version__ = "0.1.0"
 
 

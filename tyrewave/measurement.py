@@ -32,6 +32,7 @@ import numpy as np
 from . import _validate
 from . import belt as _belt
 from . import crossbelt as _crossbelt
+from . import ring as _ring
 from .parameters import P1_EXPERIMENT
 
 __all__ = [
@@ -67,11 +68,6 @@ def _modes(excitation, m_max):
     raise ValueError(f"excitation must be 'line' or 'point', got {excitation!r}")
 
 
-def _images(kp, x, L, parity):
-    """Sum of the arrivals of a wave exp(-i k |x|) on a ring of circumference L (0 <= x <= L)."""
-    return (np.exp(-1j * kp * x) + parity * np.exp(-1j * kp * (L - x))) / (1.0 - np.exp(-1j * kp * L))
-
-
 def _response(omega, belt, x, *, quantity, ring, excitation, m_max, sidewall_stiffness):
     w = _validate.frequency(omega, allow_zero=False)[..., None]
     x = _check_positions(x)
@@ -83,11 +79,11 @@ def _response(omega, belt, x, *, quantity, ring, excitation, m_max, sidewall_sti
         k, V = _belt.line_force_waves(w, belt, m=m, sidewall_stiffness=sidewall_stiffness)
         if quantity == "rotation":
             V = _belt.rotation_ratio(w[..., None], belt, k) * V / (1j * w[..., None])
-        parity = -1.0 if quantity == "rotation" else 1.0  # the rotation is odd in x
+        parity = -1 if quantity == "rotation" else 1  # the rotation is odd in x
         weight = _crossbelt.modal_force(m=m) / (belt.width if excitation == "point" else 1.0)
         for p in (0, 1):
             kp = k[..., p]
-            wave = _images(kp, x, 2 * np.pi * belt.radius, parity) if ring else np.exp(-1j * kp * x)
+            wave = _ring.image_sum(kp, x, 2 * np.pi * belt.radius, parity=parity) if ring else np.exp(-1j * kp * x)
             total = total + weight * V[..., p] * wave
     return total
 

@@ -32,7 +32,7 @@ __all__ = [
     "longitudinal_stiffness", "out_of_plane_wavenumbers", "out_of_plane_wavenumbers_approx", "out_of_plane_stiffness",
     "out_of_plane_stiffness_matrix", "out_of_plane_limits", "regime_frequency", "straight_stiffness",
     "transfer_contributions", "above_ring_frequency", "tension_limit_stiffness", "paper_spectrum",
-    "tension_wave_speed",
+    "tension_wave_speed", "tangential_stiffness",
 ]
 
 
@@ -567,6 +567,50 @@ def tension_wave_speed(sidewall, *, theta=None):
     """
     t = _theta0(sidewall, theta)
     return float(np.sqrt(np.real(sidewall_tension(t, sidewall)) / sidewall.mass_per_area))
+
+
+def tangential_stiffness(sidewall, *, theta=None, poisson_ratio=0.5):
+    r"""Stiffness of one sidewall to a circumferential slip of the belt edge over the rim [N/m^2] (not in P2).
+
+    When the belt moves round by v relative to the rim, the sidewall shears in its own surface:
+    every meridian, of length l_s, tilts by v / l_s. Two things resist it, per unit length of belt:
+    the rubber's in-plane shear, ``G_s t_s / l_s`` with ``G_s = E_s / (2 (1 + nu))``, and the
+    membrane tension N_y of P2 (2), which the tilt turns into a restoring force ``N_y v / l_s``
+    (a string under tension displaced at one end):
+
+    .. math::
+
+        K_t = \frac{G_s t_s + N_y}{l_s}, \qquad G_s = \frac{E_s}{2(1 + \nu)}, \quad N_y = \frac{P l_s}{2\theta}
+
+    P2 models the sidewall's radial stiffness only; the closed ring (:mod:`tyrewave.ring`) needs this
+    one too, for the belt's rigid translation on its sidewalls (the ring order n = 1) moves the
+    belt round relative to the rim at 90 degrees from the force. The arc's curvature is left out
+    (the shear is taken over the straightened meridian).
+
+    Parameters
+    ----------
+    sidewall : Sidewall
+        The sidewall (:class:`tyrewave.parameters.Sidewall`): l_s, E_s, t_s, P and the bending loss
+        factor, taken as the rubber's loss in shear.
+    theta : float, optional
+        Half-angle of the sidewall arc [rad], in (0, pi/2]; the unloaded equilibrium angle theta_0
+        of P2 (12) by default.
+    poisson_ratio : float, optional
+        nu of the sidewall rubber [-], in [0, 0.5]; 0.5 (incompressible rubber, G = E / 3) by default.
+
+    Returns
+    -------
+    complex
+        K_t per unit length of belt [N/m^2], ``Im K_t >= 0`` (the rubber's shear complex with the
+        bending loss factor, the tension with the tension loss factor), under ``exp(+i omega t)``.
+    """
+    nu = float(poisson_ratio)
+    if not 0.0 <= nu <= 0.5:
+        raise ValueError(f"poisson_ratio must be in [0, 0.5], got {poisson_ratio!r}")
+    t = _theta0(sidewall, theta)
+    shear = complex_modulus(sidewall.modulus / (2 * (1 + nu)) * sidewall.thickness, sidewall.bending_loss_factor)
+    tension = complex_modulus(sidewall_tension(t, sidewall), sidewall.tension_loss_factor)
+    return complex((shear + tension) / sidewall.length)
 
 
 #: Below this angle [rad] the energy mass is evaluated from its series (its closed form loses digits as theta^-4).
