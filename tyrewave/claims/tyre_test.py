@@ -7,6 +7,7 @@ import numpy as np
 
 from .. import belt as _belt
 from .. import coupled as _coupled
+from .. import ring as _ring
 from .. import sidewall as _sidewall
 from ..analysis import geometric_mean
 from ..parameters import (BAR, BELT_MODULUS_X, HUB_MASS, MEASURED_PAD_STIFFNESS, PAD_DIAMETER, RUBBER_DENSITY,
@@ -290,8 +291,7 @@ def absorber_two_dips(grid=_DIPS_GRID):
         "pi R) = {f:.0f Hz}",
 )
 def cavity_220(R=TABLE_1.radius, f=SPEED_OF_SOUND_AIR / (2 * np.pi * TABLE_1.radius)):
-    return SPEED_OF_SOUND_AIR / (2 * np.pi * (R - _sidewall.height(_sidewall.equilibrium_angle(SIDEWALL_TABLE_1),
-                                                                   SIDEWALL_TABLE_1) / 2))
+    return float(_ring.cavity_frequencies(replace(TABLE_1, radius=R), SIDEWALL_TABLE_1, 1)[1])
 
 
 # -- the facts the notes quote (FACTS) -----------------------------------------------------------------
