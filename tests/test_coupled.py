@@ -591,3 +591,12 @@ def test_the_mobility_has_one_route_and_the_attenuation_is_its_ratio(monkeypatch
     np.testing.assert_array_equal(ratio, Yx / Y0)
     assert_allclose(coupled.input_accelerance(w, TABLE_1, S, pad_mass=0.0),
                     1j * w * Y0 / TABLE_1.width)  # no pad mass: the accelerance is i omega Y / b
+
+
+def test_a_lossless_sidewall_has_an_answer_above_its_ring_frequency():
+    """Near the straightened sidewall's resonances in k_x |K_s| reaches 1e16 N/m^2; lossless, it stays real."""
+    b0, s0 = TABLE_1.lossless(), replace(SIDEWALL_TABLE_1, bending_loss_factor=0.0)
+    w = 2 * np.pi * np.geomspace(300.0, 1500.0, 100)
+    Ks = coupled.sidewall_stiffness(w, b0, s0)
+    assert np.all(np.isfinite(Ks)) and np.all(Ks.imag == 0)
+    assert np.all(np.isfinite(coupled.wavenumbers(w, b0, s0)))

@@ -119,21 +119,19 @@ def test_natural_frequencies_rigid_body_modes_and_the_flat_limit():
 def test_curvature_limits_love_and_levy():
     """E_m -> inf: Love's inextensional ring; an external pressure (N < 0) buckles order n (Levy)."""
     euler = replace(B, shear_stiffness=np.inf, rotary_inertia=0.0).lossless()
-    K, Kt = 2 * 2.0e6 / B.width, 2 * 1.0e6 / B.width
+    Kt = 2 * 1.0e6 / B.width  # a tangential foundation only: the bare ring's radial orders on it
     n = np.arange(2, 9)
-    f = ring.natural_frequencies(euler, 8, curvature=True, membrane_stiffness=1e14,
+    f = ring.natural_frequencies(euler, 8, curvature=True, membrane_stiffness=1e10,
                                  tangential_stiffness=1.0e6, sidewall=None)
-    # with no sidewall there is no radial foundation: add none; compare with the formula at K = 0
     R, Bx, N, mu = euler.radius, euler.bending_stiffness, euler.tension, euler.mass_per_area
     love = n**2 * (Bx * (n**2 - 1) ** 2 / R**4 + N * (n**2 - 1) / R**2 + Kt / n**2) / (mu * (n**2 + 1))
-    assert np.allclose((2 * np.pi * f[2:]) ** 2, love, rtol=1e-6)
+    assert np.allclose((2 * np.pi * f[2:]) ** 2, love, rtol=1e-4)  # E_m/R^2 is 1e5 times the bending
     for order in (2, 3, 4):
         buckled = replace(euler, tension=0.0)
         Ncr = (order**2 - 1) * Bx / R**2
         Aww, Awv, Avv = ring._curved_matrix(0.0, buckled, order, 0, 0.0, 0.0, 1e14, "plate")
         Aww, Awv, Avv = (a - Ncr * c / R**2 for a, c in zip((Aww, Awv, Avv), (order**2, order, order**2), strict=True))
         assert abs(Aww * Avv - Awv**2) < 1e-8 * abs(Aww * Avv)
-    assert K > 0
 
 
 def test_order_one_translates_rigidly_on_the_foundations():

@@ -229,9 +229,13 @@ def _above(w, belt, sidewall, m, opt, kx=None):
        ``_JUMP`` times the step of ln omega is re-solved as in 2 with q_0 the neighbour's root, so the
        solution follows its branch until the branch itself ends.
     """
+    lossless = sidewall.bending_loss_factor == 0 and sidewall.tension_loss_factor == 0
+
     def straight(w, q):
-        return _passive(_sidewall.straight_stiffness(w, sidewall, kx=q, bending=opt.bending,
-                                                      form=opt.sidewall_form)[0])
+        K = _sidewall.straight_stiffness(w, sidewall, kx=q, bending=opt.bending, form=opt.sidewall_form)[0]
+        # a lossless sidewall is real: near its resonances in k_x (|K_s| up to 1e16 N/m^2) the round-off
+        # of Im K_s outgrows what _passive clears
+        return K.real + 0j if lossless else _passive(K)
 
     if kx is not None:
         return straight(w, kx), np.broadcast_to(kx, w.shape)

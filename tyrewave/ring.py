@@ -539,31 +539,40 @@ def _flat_omega2(belt, k, K):
 
 
 def _characteristic(f, n, belt, sidewall, m, curvature, hub_mass, Kt, Em, form, options):
-    """A real function of f [Hz] and order n whose zeros are the lossless natural frequencies."""
+    """A real function of f [Hz] and order n whose zeros are the lossless natural frequencies.
+
+    Every entry is multiplied by ``1 + (B k^2 - omega^2 rho I) / S``, which clears the Timoshenko belt's
+    pole from D and Q and leaves a function without poles of the belt (the sidewall's remain).
+    """
     w = 2 * np.pi * np.asarray(f, dtype=float)
     n = np.asarray(n)
     kx = np.broadcast_to(n / belt.radius, np.broadcast(w, n).shape)
     w = np.broadcast_to(w, kx.shape)
-    Ks = _sidewall_ks(w, belt, sidewall, m, dict(options), kx=None if sidewall is None else kx)
-    K = sidewall_modal_stiffness(belt, Ks, m=m)
-    B, s, _ = belt_moduli(belt)
-    scale = 1.0 + s * (B * kx**2 - w**2 * belt.rotary_inertia)  # clears the belt's pole in Q
+    Ks = np.real(_sidewall_ks(w, belt, sidewall, m, dict(options), kx=None if sidewall is None else kx)) + 0j
+    K = np.real(sidewall_modal_stiffness(belt, Ks, m=m))
+    B, s, N = (np.real(v) for v in belt_moduli(belt))
+    R2 = belt.radius**2
+    a, b, c = _belt.dispersion_coefficients(w, belt, m=m, sidewall_stiffness=Ks, form=form)
+    Rk = B * kx**2 - w**2 * belt.rotary_inertia
+    scale = 1.0 + s * Rk
+    D = np.real(B * (a * kx**4 + b * kx**2 + c))  # D (1 + s R)
     if not curvature:
-        D = _terms(w, belt, n, m, Ks, form)[0] * scale
-        if hub_mass is not None:
-            Huu = K - w**2 * hub_mass / (belt.width * np.pi * belt.radius)
-            D = np.where(n == 1, D * Huu - K**2 * scale, D)
-        return np.real(D)
+        if hub_mass is None:
+            return D
+        Huu = K - w**2 * hub_mass / (belt.width * np.pi * belt.radius)
+        return np.where(n == 1, D * Huu - K**2 * scale, D)
     nn = np.maximum(n, 1)
-    Aww, Awv, Avv = (a * scale for a in _curved_matrix(w, belt, nn, m, Ks, Kt, Em, form))
+    Q = kx**2 * Rk  # Q (1 + s R)
+    Aww = D + Em / R2 * scale
+    Awv = Q / nn + (Em + N) * nn / R2 * scale
+    Avv = Q / nn**2 + ((Em + N) * nn**2 / R2 + Kt - w**2 * belt.mass_per_area) * scale
     det = Aww * Avv - Awv**2
-    if hub_mass is not None:
-        Huu = (K + Kt - w**2 * hub_mass / (belt.width * np.pi * belt.radius)) * scale
+    if hub_mass is not None:  # rows 1 and 2 of the 3 x 3 (W, V, u) times the scale
+        Huu = K + Kt - w**2 * hub_mass / (belt.width * np.pi * belt.radius)
         Kk, Kh = K * scale, Kt * scale
-        det3 = (Aww * (Avv * Huu - Kh**2) - Awv * (Awv * Huu + Kh * Kk) - Kk * (Awv * Kh + Avv * Kk))
-        det = np.where(n == 1, det3 / scale, det)
-    breathing = (_terms(w, belt, 0, m, Ks, form)[0] + Em / belt.radius**2) * scale
-    return np.real(np.where(n == 0, breathing, det))
+        det3 = Aww * (Avv * Huu - Kh * Kt) - Awv * (Awv * Huu + Kh * K) - Kk * (Awv * Kt + Avv * K)
+        det = np.where(n == 1, det3, det)
+    return np.where(n == 0, Aww, det)
 
 
 @_fill
@@ -571,13 +580,18 @@ def natural_frequencies(belt, n_max, *, m=0, sidewall=None, curvature=False, hub
                         tangential_stiffness=None, membrane_stiffness=None, form="plate", **options):
     r"""The ring's natural frequencies, orders n = 0 ... n_max: where n whole wavelengths of root 1 fit round it [Hz].
 
-    Lossless (the belt's and the sidewall's loss factors set to 0). Flat: the lowest root of
-    ``D(n / R, omega) = 0``, i.e. ``Re k_1(omega) = n / R`` for root 1 of P1 (17) on the sidewall
-    (with a sidewall whose stiffness depends on the belt's wavenumber, taken at ``k_x = n / R``, where
-    root 1 is). Curved: the lower root of ``det A_n = 0`` (the bending branch; n = 0 is the breathing
-    mode, the membrane's hoop stiffness on the foundation). A rigid-body mode is 0 Hz: the bare flat
-    belt's n = 0, the bare curved ring's n = 1. With a free hub, entry n = 1 is the lowest elastic mode
-    of tyre and hub together (the hub against the belt), their rigid-body mode being at 0 Hz.
+    Lossless (the belt's and the sidewall's loss factors set to 0). Flat: the root of ``D(n / R, omega) =
+    0``, the sidewall taken at ``k_x = n / R``: there root 1 of P1 (17) on the sidewall has ``Re k_1 = n /
+    R`` (below the ring frequency, :func:`tyrewave.coupled.wavenumbers`). Above the sidewall's ring
+    frequency its stiffness resonates in omega and k_x, and ``D(n / R, omega)`` has roots of the sidewall's
+    own modes too: the lowest root is taken, which there can be a sidewall's mode rather than the belt's
+    (and an order can come out below the one before it). It matters little: there the modal overlap is above
+    1 (:func:`modal_overlap`) and the modes have merged; ``model="below"`` continues the curved membrane
+    instead, whose roots rise with n. Curved: the lowest root of ``det A_n = 0`` (the bending branch; n = 0
+    is the breathing mode, the membrane's hoop stiffness on the foundation). A rigid-body mode is 0 Hz: the
+    bare flat belt's n = 0, the bare curved ring's n = 1.
+    With a free hub, entry n = 1 is the lowest elastic mode of tyre and hub together (the hub against the
+    belt), their rigid-body mode being at 0 Hz.
 
     Parameters
     ----------
@@ -602,8 +616,8 @@ def natural_frequencies(belt, n_max, *, m=0, sidewall=None, curvature=False, hub
     Em = _membrane(b0, membrane_stiffness).real
     n = np.arange(n_max + 1)
     # the scan's top: the flat belt's order n_max on four times the largest foundation it can see
-    Ks0 = 0.0 if s0 is None else abs(complex(_sidewall.dynamic_stiffness(0.0, s0)))
-    K0 = float(np.real(sidewall_modal_stiffness(b0, Ks0, m=m))) + Em / b0.radius**2 + Kt
+    Ks0 = 0.0 if s0 is None else float(np.real(_sidewall.dynamic_stiffness(0.0, s0)))
+    K0 = abs(float(np.real(sidewall_modal_stiffness(b0, Ks0, m=m)))) + Em / b0.radius**2 + Kt
     top = np.sqrt(max(_flat_omega2(b0, n_max / b0.radius, 4 * K0), 1.0)) / (2 * np.pi)
     grid = np.geomspace(1e-2, 4 * top + 200.0, 1600)
 
@@ -611,22 +625,28 @@ def natural_frequencies(belt, n_max, *, m=0, sidewall=None, curvature=False, hub
         return _characteristic(f, nn, b0, s0, m, curvature, M, Kt, Em, form, options)
 
     values = F(grid[None, :], n[:, None])
+    # every sign change is a root or a pole (of the sidewall's stiffness): bisect them all at once
+    i, j = np.nonzero(np.sign(values[:, :-1]) * np.sign(values[:, 1:]) < 0)
+    lo, hi = np.log(grid[j]), np.log(grid[j + 1])
+    v_lo = values[i, j]
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        v_mid = F(np.exp(mid), n[i])
+        left = np.sign(v_mid) == np.sign(v_lo)
+        lo, v_lo = np.where(left, mid, lo), np.where(left, v_mid, v_lo)
+        hi = np.where(left, hi, mid)
+    roots = np.exp(0.5 * (lo + hi))
+    scale = np.maximum(np.abs(values[i, j]), np.abs(values[i, j + 1]))
+    real = np.abs(F(roots, n[i])) <= 1e-6 * scale
+    i, roots = i[real], roots[real]
     out = np.full(n.shape, np.nan)
-    for i in n:
-        v = values[i]
-        rigid = v[0] < 0
-        if rigid and not (M is not None and i == 1):
-            out[i] = 0.0
+    for order in n:
+        if values[order, 0] < 0 and not (M is not None and order == 1):
+            out[order] = 0.0  # a rigid-body mode
             continue
-        def g(f, order=i):
-            return float(F(f, order))
-
-        sign = np.sign(v)
-        for j in np.nonzero(sign[:-1] * sign[1:] < 0)[0]:  # a root, or a pole of the sidewall: check which
-            root = brentq(g, grid[j], grid[j + 1], xtol=1e-12, rtol=1e-12)
-            if abs(g(root)) <= 1e-6 * max(abs(v[j]), abs(v[j + 1])):
-                out[i] = root
-                break
+        candidates = roots[i == order]
+        if candidates.size:
+            out[order] = candidates.min()
     if np.any(np.isnan(out)):  # every physical ring has its modes below the scan's top; say which did not
         missing = np.nonzero(np.isnan(out))[0]
         raise RuntimeError(f"no natural frequency found below {grid[-1]:.0f} Hz for orders {missing.tolist()}")
