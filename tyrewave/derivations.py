@@ -41,6 +41,11 @@ __all__ = [
     "plate_reduction",
     "plate_cut_ons",
     "plate_twist_dispersion",
+    "ring_symbols",
+    "ring_energy",
+    "ring_bending_term",
+    "ring_order_matrix",
+    "ring_hub_matrix",
 ]
 
 
@@ -977,3 +982,282 @@ def plate_twist_dispersion():
     poly = sp.Poly(sp.expand(det.subs(p["k"], sp.sqrt(q))), q)  # even in k: a polynomial in q
     c = [poly.coeff_monomial(q**n) for n in (3, 2, 1, 0)]
     return {"q": q, "coefficients": tuple(c), "determinant": poly.as_expr()}
+
+
+# --------------------------------------------------------------------------- beyond the papers: the curved ring
+@lru_cache(maxsize=None)
+def ring_symbols():
+    """The symbols of the in-plane ring (:mod:`tyrewave.ring`, ``curvature=True``).
+
+    Returns
+    -------
+    dict of str to sympy.Symbol
+        ``"R"`` (the belt's radius [m]), ``"N"`` (the hoop prestress per width [N/m], real: negative is
+        compression), ``"p"`` (the internal pressure [Pa], real), ``"Em"`` (the membrane stiffness per width
+        E_m [N/m]), ``"B"``, ``"S"``, ``"rhoI"`` (bending [N m] and shear [N/m] stiffness, rotary inertia [kg]
+        per width, as in :func:`symbols`), ``"K"``, ``"Kt"`` (the radial and circumferential foundations per
+        area [N/m^3]), ``"mu"`` (the mass per area [kg/m^2]), ``"omega"`` [rad/s], ``"M"`` (the hub's mass
+        [kg]), ``"b"`` (the belt's width [m]), ``"n"`` (the ring order, an integer >= 1), ``"k"`` (its
+        wavenumber n / R [rad/m]), ``"theta"``, ``"t"`` (the angle round the ring [rad], time [s]),
+        ``"epsilon"`` (the bookkeeping amplitude of the expansion) and ``"W"``, ``"V"``, ``"Psi"``, ``"u"``
+        (the amplitudes of w, v, the cross-section's rotation psi and the hub's translation).
+    """
+    s = symbols()
+    R, Em, K, Kt, M = sp.symbols("R E_m K K_t M", positive=True)
+    return {
+        "R": R, "N": sp.Symbol("N", real=True), "p": sp.Symbol("p", real=True), "Em": Em,
+        "B": s["B"], "S": s["S"], "rhoI": s["rhoI"], "K": K, "Kt": Kt, "mu": s["mu"], "omega": s["omega"],
+        "M": M, "b": s["b"], "n": sp.Symbol("n", integer=True, positive=True), "k": sp.Symbol("k", positive=True),
+        "theta": sp.Symbol("theta", real=True), "t": sp.Symbol("t", real=True), "epsilon": sp.Symbol("epsilon"),
+        "W": sp.Symbol("W"), "V": sp.Symbol("V"), "Psi": sp.Symbol("Psi"), "u": sp.Symbol("u"),
+    }
+
+
+def _ring_fields():
+    """w(theta, t), v(theta, t), psi(theta, t) and the hub's u(t)."""
+    r = ring_symbols()
+    th, t = r["theta"], r["t"]
+    return sp.Function("w")(th, t), sp.Function("v")(th, t), sp.Function("psi")(th, t), sp.Function("u")(t)
+
+
+def ring_energy(hub=False, shear=False):
+    r"""The in-plane ring's energy densities per radian and per unit width, expanded in the amplitude.
+
+    Beyond P1 and P2 (the ring chapters of Love's *Treatise* and Soedel's *Vibrations of Shells and
+    Plates*). The belt's midline is at ``r = (R + w) e_r + v e_theta`` (w radial outward, v
+    circumferential, each carrying the bookkeeping amplitude epsilon). The hoop prestress N works on the
+    Green strain ``(|r'|^2 - R^2) / (2 R^2)``; the internal pressure p is a follower load, of potential
+    minus p times the change of the enclosed area ``A = (1/2) int (r x r') d theta``; the belt stores
+    ``(1/2) E_m eps^2 + (1/2) B kappa^2`` (Euler-Bernoulli), with the linear strain and change of curvature
+
+    .. math::
+
+        \varepsilon = \frac{w + v'}{R}, \qquad \kappa = \frac{v' - w''}{R^2} = -\frac{\phi'}{R},
+        \qquad \phi = \frac{w' - v}{R},
+
+    phi the rotation of the midline's tangent. With ``shear=True`` the cross-section turns by its own psi
+    (Timoshenko, P1 (4)-(7) bent round the ring): ``(1/2) B (psi' / R)^2 + (1/2) S (phi - psi)^2`` and the
+    kinetic ``(1/2) rho I psidot^2``. The foundations are ``(1/2) K (w - w_rim)^2 + (1/2) K_t (v - v_rim)^2``,
+    the rim held or, with ``hub=True``, translating by u along theta = 0 (``w_rim = u cos theta``,
+    ``v_rim = -u sin theta``); the kinetic energy ``(1/2) mu (wdot^2 + vdot^2)``, and the hub's
+    ``(1/2) M udot^2 / b`` per width of belt (not a density: ``"hub_kinetic"``). Each density is per area
+    times R, so that the energy per width is its integral over theta from 0 to 2 pi.
+
+    Parameters
+    ----------
+    hub : bool, optional
+        Let the rim translate with the hub, u(t); False (the rim held) by default.
+    shear : bool, optional
+        The Timoshenko belt (rotation psi, shear stiffness S, rotary inertia rho I); False by default.
+
+    Returns
+    -------
+    dict of sympy.Expr
+        ``"tension"``, ``"pressure"``, ``"membrane"``, ``"bending"``, ``"foundation"`` [J/m per rad]: the
+        densities with epsilon = 1 (the first two exact, of all orders); ``"first_order"``: the epsilon^1
+        part of the potential (tension and pressure only); ``"potential"``: its epsilon^2 part, all terms;
+        ``"kinetic"`` [J/m per rad]; ``"hub_kinetic"``: ``M udot^2 / (2 b)`` [J/m] (0 without the hub); all
+        in the fields w(theta, t), v(theta, t), psi(theta, t), u(t).
+    """
+    r = ring_symbols()
+    R, N, p, th, t, e = r["R"], r["N"], r["p"], r["theta"], r["t"], r["epsilon"]
+    w_, v_, psi_, u_ = _ring_fields()
+    w, v, psi = e * w_, e * v_, e * psi_
+    dw, dv = sp.diff(w, th), sp.diff(v, th)
+    green = ((dw - v) ** 2 + (R + w + dv) ** 2 - R**2) / (2 * R**2)
+    area = ((R + w) * (R + w + dv) - v * (dw - v)) / 2 - R**2 / 2  # (r x r') / 2, less the unstrained ring's
+    phi = (dw - v) / R
+    if shear:
+        bending = R * (r["B"] * (sp.diff(psi, th) / R) ** 2 + r["S"] * (phi - psi) ** 2) / 2
+    else:
+        bending = R * r["B"] * (-sp.diff(phi, th) / R) ** 2 / 2
+    w_rim, v_rim = (e * u_ * sp.cos(th), -e * u_ * sp.sin(th)) if hub else (0, 0)
+    dens = {
+        "tension": R * N * green,
+        "pressure": -p * area,
+        "membrane": R * r["Em"] * ((w + dv) / R) ** 2 / 2,
+        "bending": bending,
+        "foundation": R * (r["K"] * (w - w_rim) ** 2 + r["Kt"] * (v - v_rim) ** 2) / 2,
+    }
+    kinetic = R * (r["mu"] * (sp.diff(w, t) ** 2 + sp.diff(v, t) ** 2)
+                   + (r["rhoI"] * sp.diff(psi, t) ** 2 if shear else 0)) / 2
+    potential = sp.expand(sum(dens.values()))
+    out = {k: sp.expand(d.subs(e, 1)) for k, d in dens.items()}
+    out["first_order"] = potential.coeff(e, 1)
+    out["potential"] = potential.coeff(e, 2)
+    out["kinetic"] = sp.expand(kinetic).coeff(e, 2)
+    out["hub_kinetic"] = r["M"] * sp.diff(u_, t) ** 2 / (2 * r["b"]) if hub else sp.Integer(0)
+    return out
+
+
+def _order_system(shapes, hub=False, shear=False):
+    """Stiffness and mass matrices per pi R of the energy with ``field -> amplitude(t) * shape``.
+
+    ``shapes``: a tuple of (field index in :func:`_ring_fields`, amplitude name, shape in theta); with
+    ``p = N / R``. Returns (stiffness, mass) as sympy matrices in the order of ``shapes``.
+    """
+    r = ring_symbols()
+    th, t, R = r["theta"], r["t"], r["R"]
+    E = ring_energy(hub, shear)
+    fields = _ring_fields()
+    amp_t = {name: sp.Function(f"{name}_t")(t) for _, name, _ in shapes}
+    subs = {fields[i]: amp_t[name] * shape for i, name, shape in shapes}
+    def integral(density):
+        return sp.integrate(sp.expand(density.subs(subs).doit()), (th, 0, 2 * sp.pi))
+    U = integral(E["potential"].subs(r["p"], r["N"] / R))
+    T = integral(E["kinetic"]) + E["hub_kinetic"].subs(subs).doit()
+    rates = {name: sp.Symbol(f"{name}_dot") for name in amp_t}
+    T = sp.expand(T.subs({sp.diff(a, t): rates[name] for name, a in amp_t.items()}))
+    U = sp.expand(U.subs({a: r[name] for name, a in amp_t.items()}))
+    names = [name for _, name, _ in shapes]
+    size = len(names)
+    stiffness = sp.Matrix(size, size, lambda i, j: sp.diff(U, r[names[i]], r[names[j]])) / (sp.pi * R)
+    mass = sp.Matrix(size, size, lambda i, j: sp.diff(T, rates[names[i]], rates[names[j]])) / (sp.pi * R)
+    return stiffness.applyfunc(sp.simplify), mass.applyfunc(sp.simplify)
+
+
+def ring_bending_term():
+    r"""The Timoshenko belt's bending-and-shear term Q per ring order, at ``k = n / R`` [N/m^3].
+
+    .. math::
+
+        Q(k) = \frac{k^2 S (B k^2 - \omega^2\rho I)}{S + B k^2 - \omega^2\rho I}
+
+    P1 (3)-(7)'s rotation eliminated from the flat belt's dynamic stiffness; :mod:`tyrewave.ring` puts it in
+    place of the curved ring's ``B k^4``. It is ``B k^4`` for ``S -> inf``, ``rho I = 0``.
+
+    Returns
+    -------
+    sympy.Expr
+        Q in the symbols of :func:`ring_symbols`.
+    """
+    r = ring_symbols()
+    k = r["n"] / r["R"]
+    D = r["B"] * k**2 - r["omega"] ** 2 * r["rhoI"]
+    return k**2 * r["S"] * D / (r["S"] + D)
+
+
+@lru_cache(maxsize=None)
+def ring_order_matrix():
+    r"""The curved ring's order matrix A_n, derived from the energy of :func:`ring_energy`, with its limits.
+
+    Beyond P1 and P2 (:mod:`tyrewave.ring`, ``curvature=True``). For ``w = W cos(n theta)``,
+    ``v = V sin(n theta)`` (n >= 1) the energy per width is ``(1/2) pi R [W V] A_n [W V]^T`` (stiffness
+    minus omega^2 mass), the pressure ``p = N / R`` balancing the hoop prestress (the epsilon^1 terms are
+    then the total derivative ``d(N v / 2) / d theta`` and integrate to zero round the ring):
+
+    .. math::
+
+        \mathbf{A}_n = B k^4 \begin{bmatrix} 1 & 1/n \\ 1/n & 1/n^2\end{bmatrix}
+        + \frac{E_m}{R^2}\begin{bmatrix} 1 & n \\ n & n^2\end{bmatrix}
+        + \frac{N}{R^2}\begin{bmatrix} n^2 & n \\ n & n^2\end{bmatrix}
+        + \begin{bmatrix} K - \omega^2\mu & 0 \\ 0 & K_t - \omega^2\mu\end{bmatrix}, \qquad k = \frac{n}{R}.
+
+    The tension's Green strain and the pressure's area together leave ``N (w'^2 + v'^2 + 2 w v') / (2 R)``
+    per radian, symmetric in w and v. With the Timoshenko belt (``shear=True`` of :func:`ring_energy`,
+    psi = Psi sin(n theta) eliminated), ``B k^4`` becomes :func:`ring_bending_term`'s ``Q(k)`` and nothing
+    else changes: :mod:`tyrewave.ring`'s replacement of ``B k^4`` by Q is exact for the curved Timoshenko
+    ring, since bending and shear see only the tangent's rotation ``(n W + V) / R``.
+
+    Returns
+    -------
+    dict
+        ``"matrix"``: A_n (sympy.Matrix [N/m^3]); ``"stiffness"``, ``"mass"``: its omega-free part and the
+        mass matrix; ``"bending"``: the coefficient of B in A_n; ``"energy"``: ``(1/2) pi R x^T A_n x``
+        [J/m] in W, V; ``"first_order"``: the epsilon^1 density with p = N / R; ``"first_order_general"``:
+        it for any p; ``"equations"``: A_n from the Euler-Lagrange equations of the same Lagrangian, each
+        projected on its shape (an independent route), and ``"residual"``: those equations minus
+        ``-R A_n`` times the amplitudes and the shapes (each 0: the shapes separate); ``"timoshenko"``:
+        A_n of the Timoshenko belt (psi eliminated); ``"rigid_translation"``: ``A_1 (1, -1)^T`` (``W = -V``,
+        the ring translated along theta = 0); ``"rigid_energy"``: ``(1, -1) A_1 (1, -1)^T``;
+        ``"inextensional"``: omega^2 of the lower branch as E_m -> inf (the root of the limit of
+        ``det A_n / E_m``); ``"love"``: Love's inextensional ring ``n^2 [B (n^2-1)^2 / R^4 + N (n^2-1) / R^2
+        + K + K_t / n^2] / (mu (n^2+1))``; ``"levy_finite"``: the N at which ``det A_n = 0`` at omega = 0,
+        K = K_t = 0 (the root that stays finite as E_m -> inf); ``"levy"``: its limit E_m -> inf, Levy's
+        ``-(n^2 - 1) B / R^2``; ``"flat"``: ``A_ww - A_wv^2 / A_vv`` at ``n = k R``, R -> inf (the flat belt,
+        ``B k^4 + N k^2 + K - omega^2 mu``).
+    """
+    r = ring_symbols()
+    R, N, p, n, th, t, w = r["R"], r["N"], r["p"], r["n"], r["theta"], r["t"], r["omega"]
+    B, Em, K, Kt, mu, W, V = r["B"], r["Em"], r["K"], r["Kt"], r["mu"], r["W"], r["V"]
+    E = ring_energy()
+    wf, vf, psif, _ = _ring_fields()
+    out = {"first_order_general": sp.simplify(E["first_order"]),
+           "first_order": sp.simplify(E["first_order"].subs(p, N / R))}
+    shapes = ((0, "W", sp.cos(n * th)), (1, "V", sp.sin(n * th)))
+    stiffness, mass = _order_system(shapes)
+    A = (stiffness - w**2 * mass).applyfunc(sp.simplify)
+    x = sp.Matrix([W, V])
+    out.update(matrix=A, stiffness=stiffness, mass=mass, bending=sp.diff(A, B),
+               energy=sp.expand(sp.pi * R * (x.T * A * x)[0, 0] / 2))
+    # the Euler-Lagrange equations of the same Lagrangian, time-harmonic, projected on the shapes
+    eqs = euler_equations(E["kinetic"] - E["potential"].subs(p, N / R), [wf, vf], [th, t])
+    wave = sp.exp(sp.I * w * t)
+    sub = {wf: W * shapes[0][2] * wave, vf: V * shapes[1][2] * wave}
+    rows, residual = [], []
+    for eq, (_, _, shape) in zip(eqs, shapes, strict=True):
+        lhs = sp.expand(eq.lhs.subs(sub).doit() / wave)
+        row = [sp.simplify(sp.integrate(sp.expand(lhs.coeff(a) * shape), (th, 0, 2 * sp.pi)) / sp.pi) for a in (W, V)]
+        rows.append(row)
+        residual.append(sp.simplify(lhs - (row[0] * W + row[1] * V) * shape))
+    out["equations"] = (-sp.Matrix(rows) / R).applyfunc(sp.simplify)
+    out["residual"] = tuple(residual)
+    # the Timoshenko belt: psi = Psi sin(n theta), eliminated (static condensation of the 3 x 3)
+    ks, ms = _order_system(shapes + ((2, "Psi", sp.sin(n * th)),), shear=True)
+    A3 = ks - w**2 * ms
+    out["timoshenko"] = (A3[:2, :2] - A3[:2, 2:] * A3[2:, :2] / A3[2, 2]).applyfunc(sp.simplify)
+    A1 = A.subs(n, 1)
+    out["rigid_translation"] = sp.simplify(A1 * sp.Matrix([1, -1]))
+    out["rigid_energy"] = sp.simplify((sp.Matrix([[1, -1]]) * A1 * sp.Matrix([1, -1]))[0, 0])
+    Om = sp.Symbol("Omega")  # omega^2
+    det = sp.expand(A.det().subs(w, sp.sqrt(Om)))
+    out["inextensional"] = sp.simplify(sp.solve(sp.expand(sp.limit(det / Em, Em, sp.oo)), Om)[0])
+    out["love"] = n**2 * (B * (n**2 - 1) ** 2 / R**4 + N * (n**2 - 1) / R**2 + K + Kt / n**2) / (mu * (n**2 + 1))
+    roots = sp.solve(sp.factor(A.det().subs({w: 0, K: 0, Kt: 0})), N)
+    finite = [sp.simplify(s) for s in roots if sp.limit(s, Em, sp.oo).is_finite]
+    out["levy_finite"] = finite[0] if len(finite) == 1 else finite
+    out["levy"] = sp.factor(sp.limit(out["levy_finite"], Em, sp.oo))
+    k = r["k"]
+    out["flat"] = sp.simplify(sp.limit((A[0, 0] - A[0, 1] ** 2 / A[1, 1]).subs(n, k * R), R, sp.oo))
+    return out
+
+
+@lru_cache(maxsize=None)
+def ring_hub_matrix():
+    r"""The free hub on the curved ring: order 1's 3 x 3 system in (W, V, u), derived from :func:`ring_energy`.
+
+    The rim translates by u along theta = 0 with a hub of mass M (per width of belt ``M / b``), so the
+    foundations see ``w - u cos theta`` and ``v + u sin theta``. Round the ring the cross terms
+    ``K w u cos theta`` and ``K_t v u sin theta`` vanish for every order but n = 1 (``"coupling"``), whose
+    energy per width is ``(1/2) pi R [W V u] H [W V u]^T``:
+
+    .. math::
+
+        \mathbf{H} = \begin{bmatrix} A_{1,ww} & A_{1,wv} & -K \\ A_{1,wv} & A_{1,vv} & K_t \\
+        -K & K_t & K + K_t - \omega^2 \dfrac{M}{\pi R b} \end{bmatrix}
+
+    A line force F per width on the belt at theta = 0 does the work ``F w(0) = F W``, so
+    ``pi R H (W, V, u)^T = (F, 0, 0)^T``: ``W = (2 / L) F [H^{-1}]_{11}``, ``u = (2 / L) F [H^{-1}]_{31}``
+    with L = 2 pi R. At omega = 0 the tyre translating with the hub, ``W = -V = u``, is a null vector:
+    the rigid-body mode of tyre and hub at 0 Hz.
+
+    Returns
+    -------
+    dict
+        ``"matrix"``: H (sympy.Matrix [N/m^3], A_1 of :func:`ring_order_matrix` in its upper block);
+        ``"order_matrix"``: that A_1; ``"null_vector"``: ``H(omega = 0) (1, -1, 1)^T`` (zeros);
+        ``"determinant"``: ``det H`` factored (omega^2 is a factor); ``"coupling"``: the (W, u) and (V, u)
+        entries for a general order n (sympy Piecewise, 0 unless n = 1).
+    """
+    r = ring_symbols()
+    th, n, w = r["theta"], r["n"], r["omega"]
+    shapes = ((0, "W", sp.cos(th)), (1, "V", sp.sin(th)), (3, "u", sp.Integer(1)))
+    stiffness, mass = _order_system(shapes, hub=True)
+    H = (stiffness - w**2 * mass).applyfunc(sp.simplify)
+    general = ((0, "W", sp.cos(n * th)), (1, "V", sp.sin(n * th)), (3, "u", sp.Integer(1)))
+    coupling, _ = _order_system(general, hub=True)
+    return {
+        "matrix": H, "order_matrix": ring_order_matrix()["matrix"].subs(r["n"], 1),
+        "null_vector": sp.simplify(H.subs(w, 0) * sp.Matrix([1, -1, 1])),
+        "determinant": sp.factor(H.det()), "coupling": (coupling[0, 2], coupling[1, 2]),
+    }
