@@ -39,8 +39,9 @@ tension ``N_x = P R`` of the inflation pressure with the pressure a follower loa
     \frac{Q}{n^2} + \frac{(E_m + N) n^2}{R^2} + K_t' - \omega^2\mu \end{bmatrix},
 
 with ``Q = k^2 S (B k^2 - omega^2 rho I) / (S + B k^2 - omega^2 rho I)`` at ``k = n / R``, the
-Timoshenko belt's bending-and-shear term of P1 (so that high orders tend to P1's belt), and E_m
-the belt's membrane stiffness per width. Its limits: n = 1 with ``W = -V`` is the rigid translation
+Timoshenko belt's bending-and-shear term of P1: with the section's rotation kept in the ring's energy
+and eliminated, B k^4 becomes Q exactly, nothing else changing (so high orders tend to P1's belt); E_m
+is the belt's membrane stiffness per width. Its limits: n = 1 with ``W = -V`` is the rigid translation
 (no strain, only the foundations: ``K + K_t' - 2 omega^2 mu``); n >= 2 are bending modes;
 ``E_m -> inf`` gives Love's inextensional ring ``omega^2 = n^2 [B (n^2 - 1)^2 / R^4 + N (n^2 - 1) / R^2
 + K + K_t' / n^2] / (mu (n^2 + 1))``; an external pressure ``N = -(n^2 - 1) B / R^2`` buckles it
@@ -390,8 +391,10 @@ _RING_DOC = """
         Cross-belt mode order, an integer >= 0; 0 (the line-excited belt) by default.
     sidewall : Sidewall or None, optional
         The sidewall of P2 (:class:`tyrewave.parameters.Sidewall`), whose K_s of
-        :func:`tyrewave.coupled.sidewall_stiffness` holds the belt (at every order the same K_s(omega));
-        None (the default) is the bare belt.
+        :func:`tyrewave.coupled.sidewall_stiffness` holds the belt: the mobilities take every order on the
+        same K_s(omega), at the infinite belt's own wavenumber, as the image sum does; the natural
+        frequencies take order n at k_x = n / R. The two are the same below the sidewall's ring frequency
+        and differ above it. None (the default) is the bare belt.
     curvature : bool, optional
         The curved ring (module docstring) instead of the flat closure; False by default.
     tangential_stiffness : complex, optional
