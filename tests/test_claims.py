@@ -27,7 +27,7 @@ def test_ids_are_unique_and_chapters_known():
     assert len(ids) == len(set(ids))
     assert {c.chapter for c in claims.CLAIMS} <= {"regimes", "dispersion", "mobility", "crossbelt", "measurement",
                                                   "sidewall_static", "sidewall_dynamic", "coupled",
-                                                  "tyre_test"}
+                                                  "tyre_test", "ring"}
 
 
 def test_disagreements_carry_an_explanation():

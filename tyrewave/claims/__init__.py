@@ -19,11 +19,11 @@ from ._shared import SPEED_OF_SOUND_AIR
 
 # The chapter modules, in the book's order (_toc.yml): importing them registers their claims in that order.
 from . import regimes, dispersion, mobility, crossbelt, measurement
-from . import sidewall_static, sidewall_dynamic, coupled, tyre_test
+from . import sidewall_static, sidewall_dynamic, coupled, tyre_test, ring
 
 #: The chapter modules, in the book's order.
 CHAPTER_MODULES = (regimes, dispersion, mobility, crossbelt, measurement, sidewall_static, sidewall_dynamic, coupled,
-                   tyre_test)
+                   tyre_test, ring)
 
 #: Every claim, chapter by chapter in the book's order.
 CLAIMS = _ledger.all_claims()
