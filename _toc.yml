@@ -31,6 +31,7 @@ parts:
       - file: exercises/sidewall_dynamic
       - file: exercises/coupled
       - file: exercises/tyre_test
+      - file: exercises/ring
       - file: exercises/whole_model
   - caption: Appendices
     chapters:
