@@ -229,6 +229,36 @@ def test_the_words_of_the_notes_follow_their_facts():
     assert by_id["P2-2-proportional-pressure"] == pytest.approx(1 - F["share_fig7"], abs=0.005)
 
 
+def test_the_words_of_the_ring_notes_follow_their_facts():
+    """The ring chapter's notes: 'above', 'below', 'inside', 'only at', 'jumps', 'rises', 'about', by their numbers."""
+    F = _ledger._FACT_VALUES
+    value = {v.claim.id: v.model_value for v in claims.ledger("ring")}
+    paper = {c.id: c.paper_value for c in claims.CLAIMS}
+    lo, hi = next(c for c in claims.CLAIMS if c.id == "P2-5-ring-wheel-hop-0bar").paper_value
+    # 0 bar: the ring's hop above (66)'s, below P2's band, inside it with P1 Table 1's B_s; the belt spreads the hold
+    assert F["ring_hop_66_0bar"] < value["P2-5-ring-wheel-hop-0bar"] < lo <= F["ring_hop_0bar_table"] <= hi
+    assert F["ring_pad_spread_0bar"] > 1
+    # 2 bar: below (66)'s, and the belt's mass added to the hub brings (66) closer to the ring's hop
+    hop = value["P2-5-ring-wheel-hop-2bar"]
+    assert hop < F["ring_hop_66_2bar"]
+    assert abs(F["ring_hop_66_2bar_tyre"] / hop - 1) < abs(F["ring_hop_66_2bar"] / hop - 1)
+    # the hop rises with the pressure
+    assert F["ring_hop_0bar"] < F["ring_hop_1bar"] < hop < F["ring_hop_3bar"]
+    # 10 Hz: the estimate 1 / (1 - (f / f_hop)^2) is about the ratio, which is nearer one at half the frequency
+    ratio = value["P2-5-ring-rigid-body-10Hz"]
+    assert F["ring_rigid_estimate"] == pytest.approx(ratio, rel=0.01) and 1 < F["ring_ratio_low"] < ratio
+    # the curved ring stays off the infinite belt longer, by more than the tolerance at 400 Hz
+    assert F["ring_ripple_curved"] > value["P2-5-ring-resonances-gone-500"]
+    assert F["ring_curved_offset_400"] > claims.NO_RESONANCE
+    # the switch: the overlap factor jumps across 1 there, and without it reaches 1 only above P2's 500 Hz
+    assert F["ring_overlap_below_switch"] < 1 < F["ring_overlap_above_switch"]
+    assert F["ring_overlap_below"] > paper["P2-5-ring-modal-model-500"]
+    assert value["P2-5-ring-modal-model-500"] == pytest.approx(F["ring_sidewall_ring_frequency"], rel=2e-3)
+    # the last distinct mode lies below the switch, its overlap below 1; the lossy tension lands inside P1's 500 Hz
+    assert value["P2-5-ring-modes-until-400"] < F["ring_sidewall_ring_frequency"] and F["ring_last_overlap"] < 1
+    assert F["ring_overlap_lossy_tension"] <= paper["P1-3-ring-modal-above-500"] < value["P1-3-ring-modal-above-500"]
+
+
 def test_a_failed_bound_says_what_the_statement_needs_not_a_false_inequality():
     bounds = [v for v in claims.ledger() if v.claim.kind in ("at_least", "greater", "at_most", "within")]
     assert any(not v.agrees for v in bounds) and any(v.agrees for v in bounds)
