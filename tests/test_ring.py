@@ -231,3 +231,10 @@ def test_cavity_and_tangential_stiffness():
 def test_bad_input(call, name):
     with pytest.raises(ValueError, match=name):
         call()
+
+
+def test_natural_frequencies_do_not_depend_on_n_max():
+    """The scan's grid has a fixed step: an order's frequency is the same whatever the highest order asked for."""
+    few = ring.natural_frequencies(B, 12, sidewall=S)
+    many = ring.natural_frequencies(B, 40, sidewall=S)
+    assert np.array_equal(few, many[:13])

@@ -78,6 +78,9 @@ METHODS = ("modes", "images")
 #: Default number of ring orders of the modal sum (n = 0 ... n_modes).
 N_MODES = 200
 
+#: The step of ln f of the natural frequencies' scan for sign changes (300 points a decade).
+_SCAN_STEP = np.log(10.0) / 300
+
 
 # ---------------------------------------------------------------------------------------------------------
 # checks
@@ -622,7 +625,8 @@ def natural_frequencies(belt, n_max, *, m=0, sidewall=None, curvature=False, hub
     Ks0 = 0.0 if s0 is None else float(np.real(_sidewall.dynamic_stiffness(0.0, s0)))
     K0 = abs(float(np.real(sidewall_modal_stiffness(b0, Ks0, m=m)))) + Em / b0.radius**2 + Kt
     top = np.sqrt(max(_flat_omega2(b0, n_max / b0.radius, 4 * K0), 1.0)) / (2 * np.pi)
-    grid = np.geomspace(1e-2, 4 * top + 200.0, 1600)
+    # a fixed logarithmic step from 10 mHz, so that an order's roots do not depend on n_max
+    grid = np.exp(np.arange(np.log(1e-2), np.log(4 * top + 200.0) + _SCAN_STEP, _SCAN_STEP))
 
     def F(f, nn):
         return _characteristic(f, nn, b0, s0, m, curvature, M, Kt, Em, form, options)
