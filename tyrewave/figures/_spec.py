@@ -152,6 +152,9 @@ class FigureSpec:
     panel_titles: tuple = ()
     panel_ylabels: tuple = ()  #: one y label per panel where the panels show different quantities
     bands: tuple = ()  #: shaded x ranges ``(low, high, label)``, e.g. where a model does not hold
+    #: vertical markers ``(x, label)`` across every panel, labelled in the first, e.g. natural frequencies;
+    #: an x that is not finite (or not > 0 on a log axis) is not drawn
+    marks: tuple = ()
 
     def curve(self, label):
         """The curve with this legend label.

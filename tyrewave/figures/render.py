@@ -33,6 +33,68 @@ def _draw_beam(ax, spec, panel, thickness=0.18, amplitude=0.35, sections=25):
     ax.set_yticks([])
 
 
+#: The hatches of a spec's shaded bands, band by band (the first band's is the one every figure had).
+_HATCHES = ("///", "\\\\\\", "...", "xxx")
+#: Heights [axes fraction] of the marks' labels, in turn from left to right, so that close marks stay readable.
+_MARK_HEIGHTS = (0.97, 0.91, 0.85)
+
+
+def _mark_x(x, xscale):
+    """A mark's x, or NaN where it cannot be drawn (not finite, or not > 0 on a log axis)."""
+    x = float(x)
+    return x if np.isfinite(x) and (xscale != "log" or x > 0) else np.nan
+
+
+def _mark_heights(spec):
+    """The height of each mark's label: the drawable marks, from left to right, take the heights in turn."""
+    xs = np.array([_mark_x(x, spec.xscale) for x, _ in spec.marks])
+    heights = np.full(xs.shape, _MARK_HEIGHTS[0])
+    drawn = np.flatnonzero(np.isfinite(xs))
+    order = drawn[np.argsort(xs[drawn], kind="stable")]
+    heights[order] = np.take(_MARK_HEIGHTS, np.arange(order.size) % len(_MARK_HEIGHTS))
+    return heights
+
+
+def _draw_marks(axes, spec):
+    """The spec's marks: a dotted grey line across every panel, its label at the top of the first.
+
+    The axes keep the x range of the curves. The lines of a panel and the labels are made in the
+    order of ``spec.marks`` (:class:`LiveFigure` moves them in that order).
+    """
+    for a in axes:
+        lim = a.get_xlim()
+        for x, _ in spec.marks:
+            a.axvline(_mark_x(x, spec.xscale), color="0.45", lw=0.8, linestyle=":", zorder=1.5, gid="mark")
+        a.set_xlim(lim)
+    top = axes[0]
+    for (x, label), height in zip(spec.marks, _mark_heights(spec), strict=True):
+        xv = _mark_x(x, spec.xscale)
+        text = top.text(xv if np.isfinite(xv) else top.get_xlim()[0], height, label,
+                        transform=top.get_xaxis_transform(), rotation=90, fontsize=7, ha="right", va="top",
+                        color="0.3", clip_on=True, gid="mark")
+        text.set_visible(bool(np.isfinite(xv)))
+
+
+def _mark_artists(figure):
+    """The marks' artists of a rendered spec, per axes: ``[(lines, labels), ...]``, each in the marks' order."""
+    return [([ln for ln in a.get_lines() if ln.get_gid() == "mark"], [t for t in a.texts if t.get_gid() == "mark"])
+            for a in figure.axes]
+
+
+def _move_marks(figure, spec):
+    """Set the marks' lines and labels of a rendered spec to a new spec's marks (same marks, new x)."""
+    for lines, labels in _mark_artists(figure):
+        for line, (x, _) in zip(lines, spec.marks, strict=True):
+            xv = _mark_x(x, spec.xscale)
+            line.set_xdata([xv, xv])
+        if labels:
+            for text, (x, _), height in zip(labels, spec.marks, _mark_heights(spec), strict=True):
+                xv = _mark_x(x, spec.xscale)
+                text.set_visible(bool(np.isfinite(xv)))
+                if np.isfinite(xv):
+                    text.set_position((xv, height))
+
+
 def _frequency_ticks(ax):
     """Plain numbers on a logarithmic frequency axis (100, 1000, not 10^2, 10^3); over a span of less
     than 1.5 decades also 2 and 5 in each decade, so that a short axis still reads, and never the
@@ -69,8 +131,9 @@ def _render_spec(spec, ax, reference, legend):
                     a.plot(reference.x, c.y, color="0.82", lw=2.5, zorder=0)
         if spec.kind == "beam":
             _draw_beam(a, spec, i)
-        for lo, hi, label in spec.bands:
-            a.axvspan(lo, hi, facecolor="0.88", edgecolor="0.6", hatch="///", lw=0.0, zorder=0, label=label)
+        for j, (lo, hi, label) in enumerate(spec.bands):
+            a.axvspan(lo, hi, facecolor="0.88", edgecolor="0.6", hatch=_HATCHES[j % len(_HATCHES)], lw=0.0, zorder=0,
+                      label=label)
         for c in spec.curves:
             if c.panel == i and spec.kind == "lines":
                 a.plot(spec.x, c.y, label=c.label, **c.style)
@@ -90,6 +153,8 @@ def _render_spec(spec, ax, reference, legend):
                 a.legend(fontsize=8, frameon=False, loc="upper left", bbox_to_anchor=(1.01, 1.0))
             else:
                 a.legend(fontsize=8, frameon=False)
+    if spec.marks and spec.kind == "lines":
+        _draw_marks(axes, spec)
     axes[-1].set_xlabel(spec.xlabel)
     fig.tight_layout()
     return fig
@@ -213,6 +278,8 @@ def _write_rows(spec, fh, comments):
         fh.write(f"# {line}\n")
     for lo, hi, label in spec.bands:
         fh.write(f"# shaded band: {label}: {spec.x_name} {lo:.6g} to {hi:.6g}\n")
+    for x, label in spec.marks:
+        fh.write(f"# mark {label!r}: {spec.x_name} {x:.6g}\n")
     out = csv.writer(fh)
     out.writerow([spec.x_name] + [c.column for c in spec.curves])
     for i, xv in enumerate(spec.x):
@@ -251,7 +318,8 @@ class LiveFigure:
     """A rendered spec whose curves are redrawn in place, fast: the explorers' figure.
 
     The axes, ticks, legend and reference curves are drawn once; :meth:`set_curves` sets the
-    curves' data and :meth:`png` redraws only the curves (blitting) and encodes the image.
+    curves' data (and moves the spec's marks) and :meth:`png` redraws only the curves and the
+    marks (blitting) and encodes the image.
 
     Parameters
     ----------
@@ -268,18 +336,19 @@ class LiveFigure:
         self.canvas = FigureCanvasAgg(self.figure)
         # the curves' lines, panel by panel as render draws them (the reference's have no label)
         self.lines = [ln for a in self.figure.axes for ln in a.get_lines() if not ln.get_label().startswith("_")]
-        for line in self.lines:
+        self.marks = [artist for lines, labels in _mark_artists(self.figure) for artist in (*lines, *labels)]
+        for line in self.lines + self.marks:
             line.set_animated(True)
         self.canvas.draw()
         self.background = self.canvas.copy_from_bbox(self.figure.bbox)
 
     def set_curves(self, spec):
-        """Set the lines' data to a new spec's curves (same curves, new values); nothing is drawn.
+        """Set the lines' data to a new spec's curves (same curves, new values) and move its marks; nothing is drawn.
 
         Parameters
         ----------
         spec : FigureSpec
-            The figure recomputed, with the curves of the first one in the same order.
+            The figure recomputed, with the curves (and the marks) of the first one in the same order.
 
         Returns
         -------
@@ -287,6 +356,8 @@ class LiveFigure:
         """
         for line, curve in zip(self.lines, sorted(spec.curves, key=lambda c: c.panel), strict=True):
             line.set_ydata(curve.y)
+        if self.marks:
+            _move_marks(self.figure, spec)
 
     def png(self):
         """Redraw the curves over the stored background and encode the figure.
@@ -299,8 +370,8 @@ class LiveFigure:
         from PIL import Image
 
         self.canvas.restore_region(self.background)
-        for line in self.lines:
-            line.axes.draw_artist(line)
+        for artist in self.lines + self.marks:
+            artist.axes.draw_artist(artist)
         buf = io.BytesIO()
         Image.frombuffer("RGBA", self.canvas.get_width_height(), self.canvas.buffer_rgba()).save(
             buf, format="png", compress_level=1)
