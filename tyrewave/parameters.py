@@ -12,8 +12,10 @@ import numpy as np
 __all__ = ["Belt", "Sidewall", "plate_bending_stiffness", "TABLE_1", "P1_TEST_TYRE", "SIDEWALL_TABLE_1",
            "SIDEWALL_FIG7", "belt_tension_from_pressure", "BAR", "TABLE_1_ROWS", "B_S_TABLE_1", "BELT_MODULUS_X",
            "RUBBER_DENSITY", "SECOND_MOMENT_PER_WIDTH", "BELT_WAVE_SPEED", "HUB_MASS", "PAD_DIAMETER", "PAD_MASS",
-           "MEASURED_PAD_STIFFNESS", "SPEED_OF_SOUND_AIR", "SIDEWALL_MODULUS_SECTION_3", "LOSS_FACTOR",
-           "SIDEWALL_FIG14", "with_table_1_bending", "Experiment", "P1_EXPERIMENT"]
+           "MEASURED_PAD_STIFFNESS", "MEASURED_WHEEL_HOP", "MEASURED_BELT_RESONANCES",
+           "MEASURED_CAVITY_RESONANCE", "P1_MODAL_LIMIT", "P2_MODAL_LIMIT", "SPEED_OF_SOUND_AIR",
+           "SIDEWALL_MODULUS_SECTION_3", "LOSS_FACTOR", "SIDEWALL_FIG14", "with_table_1_bending", "Experiment",
+           "P1_EXPERIMENT"]
 
 #: One bar [Pa].
 BAR = 1.0e5
@@ -161,6 +163,21 @@ PAD_DIAMETER = 0.15
 PAD_MASS = 0.66
 #: The stiffness under the pad that P2 measured on the rig (P2 section 5.1) [N/m].
 MEASURED_PAD_STIFFNESS = 3.16e5
+#: The wheel hop P2 measured on the rig, "seen between 15 and 30 Hz in Figure 24" (P2 section 5.2) [Hz].
+MEASURED_WHEEL_HOP = (15.0, 30.0)
+#: The belt resonances P2 measured: "the acceleration above 100 Hz displays resonances associated with waves
+#: propagating around the belt" (Figure 20), "some resonances associated with modes around the belt are seen until
+#: 400 Hz" (Figure 21) (P2 section 5.1) [Hz].
+MEASURED_BELT_RESONANCES = (100.0, 400.0)
+#: The "sharp resonant feature at about 220 Hz" of P2 Figure 24, which P2 reads as the air cavity's mode of one
+#: acoustic wavelength round the circumference (P2 section 5.2) [Hz].
+MEASURED_CAVITY_RESONANCE = 220.0
+#: P1's limit of modal behaviour: "valid for the prediction of tyre response above about 400 Hz when for a car tyre
+#: the modal behaviour is observed to cease" (P1 abstract; also sections 1 and 5) [Hz].
+P1_MODAL_LIMIT = 400.0
+#: P2's: the belt resonances "have completely disappeared by 500 Hz due to the high damping. A modal model would no
+#: longer be appropriate above this frequency" (P2 section 5.1) [Hz].
+P2_MODAL_LIMIT = 500.0
 #: Speed of sound in air at 20 degC [m/s]: P1 sections 1 and 2.3 (the horn, subsonic waves) and P2's
 #: cavity resonance (section 5.2).
 SPEED_OF_SOUND_AIR = 343.0
