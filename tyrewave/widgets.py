@@ -21,13 +21,13 @@ from . import measurement as _measurement
 from . import sidewall as _sidewall
 from . import figures as _figures
 from .figures.render import LiveFigure, display
-from .parameters import (BAR, BELT_WAVE_SPEED, HUB_MASS, P1_EXPERIMENT, P1_TEST_TYRE, PAD_DIAMETER, SIDEWALL_TABLE_1,
-                         TABLE_1, plate_bending_stiffness)
+from .parameters import (BAR, BELT_WAVE_SPEED, HUB_MASS, LOSS_FACTOR, P1_EXPERIMENT, P1_TEST_TYRE, PAD_DIAMETER,
+                         SIDEWALL_TABLE_1, TABLE_1, plate_bending_stiffness)
 
 __all__ = ["Explorer", "BeltExplorer", "CrossBeltExplorer", "PlateExplorer", "ExperimentExplorer", "SidewallExplorer",
            "dispersion_explorer", "mobility_explorer", "crossbelt_explorer", "plate_explorer", "experiment_explorer",
            "sidewall_explorer", "belt_from_controls", "TyreExplorer", "HubExplorer", "tyre_explorer",
-           "hub_explorer"]
+           "hub_explorer", "RingExplorer", "ring_explorer"]
 
 _STYLE = {"description_width": "14em"}
 _LAYOUT = W.Layout(width="34em")
@@ -500,6 +500,41 @@ class HubExplorer(Explorer):
                 "a<sub>3</sub>/a<sub>2</sub> by the fast roots method")
 
 
+class RingExplorer(Explorer):
+    """P2's rig on the closed belt with the free hub (the chapter "Closing the belt"): pressure, hub mass, loss factor.
+
+    The ring orders that stand apart as resonances are marked at their natural frequencies and listed in the
+    status line, with the wheel hop read where the drawn a4/a1 peaks.
+    """
+
+    def make_controls(self):
+        return {
+            "pressure_bar": _pressure_slider(),
+            "hub_mass": _log_slider("Hub mass M [kg]", HUB_MASS, 1.0, 300.0),
+            # P1's 0.15 on the belt's bending and shear and the sidewall's bending, as the presets put it
+            "loss_factor": _slider(W.FloatSlider, "Loss factor (B, S; sidewall B_s)", value=LOSS_FACTOR, min=0.01,
+                                   max=0.5, step=0.01),
+        }
+
+    def figure_args(self):
+        v = self.values()
+        return TABLE_1, {"pressure_bar": v["pressure_bar"], "hub_mass": v["hub_mass"], "loss_factor": v["loss_factor"]}
+
+    def status_text(self, b, kwargs):
+        spec = self.spec  # the spec just recomputed
+        hop = spec.x[np.argmax(spec.curve("a4 / a1 hub per pad").y)]
+        orders = ", ".join(f"n = {label}: {x:.0f}" for x, label in spec.marks if np.isfinite(x))
+        return (f"wheel hop (the peak of a<sub>4</sub>/a<sub>1</sub>) at {hop:.0f} Hz; the ring orders that stand "
+                f"apart (modal overlap M &lt; 1), f<sub>n</sub> [Hz]: {orders or 'none'}")
+
+    def parameter_lines(self):
+        """The rig drawn: its belt and sidewall at the pressure and loss factor, then the controls' values."""
+        _, kwargs = self.figure_args()
+        rig = _figures.ring.rig_at(kwargs["pressure_bar"], loss_factor=kwargs["loss_factor"])
+        return ([f"{type(p).__name__}.{f.name} = {getattr(p, f.name)!r}" for p in rig for f in fields(p)]
+                + [f"{k} = {v!r}" for k, v in kwargs.items()])
+
+
 def tyre_explorer():
     """Explorer of the belt on its sidewalls: the input mobility of a mode (P2 Figures 17, 18).
 
@@ -522,6 +557,17 @@ def hub_explorer():
     return HubExplorer(_figures.tyre_transmission, f=_figures.frequency_axis(10.0, 1000.0, 200))
 
 
+def ring_explorer():
+    """Explorer of P2's rig on the closed belt with the free hub, the ring orders marked ("Closing the belt").
+
+    Returns
+    -------
+    RingExplorer
+        The explorer; display it in a notebook, or take its ``widget``.
+    """
+    return RingExplorer(_figures.ring_rig, f=_figures.frequency_axis(10.0, 1000.0, 200))
+
+
 #: The explorers of the app and the book, by name: (title, what it shows, factory).
 EXPLORERS = {
     "dispersion": ("Dispersion", "Wavenumbers of the belt, P1 Figure 4", dispersion_explorer),
@@ -535,6 +581,8 @@ EXPLORERS = {
              tyre_explorer),
     "hub": ("Around the belt and to the hub", "Attenuation a3/a2 and hub acceleration a4/a1, P2 Figures 23, 25",
             hub_explorer),
+    "ring": ("Closing the belt", "P2's rig on the closed belt with the free hub: a3/a2, a4/a1 and F_hub/F against "
+             "pressure, hub mass and loss factor, the ring orders marked", ring_explorer),
 }
 
 
