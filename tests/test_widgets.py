@@ -212,3 +212,39 @@ def test_plate_explorer_reset_and_a_bad_value():
     assert ex.image.value == good
     ex.controls["twist"].value = 1.0
     assert ex.message.value == ""
+
+
+def test_ring_explorer_controls_reach_the_rig_and_move_the_ring_orders():
+    """Pressure, hub mass and loss factor reach tyrewave.ring on the rig they describe; the marks follow the orders."""
+    from tyrewave import ring
+    from tyrewave.figures import ring as fring
+    from tyrewave.parameters import HUB_MASS, LOSS_FACTOR
+
+    ex = widgets.EXPLORERS["ring"][2]()
+    assert ex.values() == {"pressure_bar": 2.0, "hub_mass": HUB_MASS, "loss_factor": LOSS_FACTOR}
+
+    def marks():
+        return [ln.get_xdata()[0] for ln in ex.live.figure.axes[0].get_lines() if ln.get_gid() == "mark"]
+
+    before = marks()
+    ex.controls["pressure_bar"].value = 1.0
+    ex.controls["hub_mass"].value = 60.0
+    ex.controls["loss_factor"].value = 0.08
+    b, s = fring.rig_at(1.0, loss_factor=0.08)
+    w = 2 * np.pi * ex.f
+    for line, ratio in zip(ex.lines, (ring.acceleration_ratio, ring.hub_acceleration_ratio, ring.hub_force_ratio),
+                           strict=True):
+        assert_allclose(line.get_ydata(), np.abs(ratio(w, b, s, hub_mass=60.0)), rtol=1e-10)
+    expected = fring.ring_rig(f=ex.f[:2], pressure_bar=1.0, hub_mass=60.0, loss_factor=0.08).marks
+    assert [label for _, label in ex.spec.marks] == [label for _, label in expected]
+    assert_allclose([x for x, _ in ex.spec.marks], [x for x, _ in expected])  # NaN where not drawn, in both
+    assert_allclose(marks(), [x for x, _ in expected])
+    assert not np.allclose(marks(), before, equal_nan=True)  # the softer sidewall at 1 bar lowers the orders
+    for x, label in expected:
+        assert (f"n = {label}: {x:.0f}" in ex.status.value) == bool(np.isfinite(x))
+    assert "Belt.tension = 30000.0" in ex.csv_text()  # the rig drawn: N_x = P R at 1 bar, not Table 1's
+    assert "Sidewall.bending_loss_factor = 0.08" in ex.csv_text()
+    ex.reset()
+    for line, curve in zip(ex.lines, ex.reference.curves, strict=True):
+        assert_allclose(line.get_ydata(), curve.y, rtol=1e-12)
+    assert_allclose(marks(), [x for x, _ in ex.reference.marks])
