@@ -523,9 +523,15 @@ class RingExplorer(Explorer):
     def status_text(self, b, kwargs):
         spec = self.spec  # the spec just recomputed
         hop = spec.x[np.argmax(spec.curve("a4 / a1 hub per pad").y)]
-        orders = ", ".join(f"n = {label}: {x:.0f}" for x, label in spec.marks if np.isfinite(x))
-        return (f"wheel hop (the peak of a<sub>4</sub>/a<sub>1</sub>) at {hop:.0f} Hz; the ring orders that stand "
-                f"apart (modal overlap M &lt; 1), f<sub>n</sub> [Hz]: {orders or 'none'}")
+        apart = [(x, label) for x, label in spec.marks if np.isfinite(x)]
+        if not apart:
+            return (f"no ring order stands apart (modal overlap M &ge; 1 at each); wheel hop (the peak of "
+                    f"a<sub>4</sub>/a<sub>1</sub>) at {hop:.0f} Hz")
+        low = min(apart)
+        orders = ", ".join(f"n = {label}: {x:.0f}" for x, label in apart)
+        return (f"lowest ring order n = {low[1]} at {low[0]:.1f} Hz, wheel hop (the peak of "
+                f"a<sub>4</sub>/a<sub>1</sub>) at {hop:.0f} Hz; the ring orders that stand apart (modal overlap "
+                f"M &lt; 1), f<sub>n</sub> [Hz]: {orders}")
 
     def parameter_lines(self):
         """The rig drawn: its belt and sidewall at the pressure and loss factor, then the controls' values."""

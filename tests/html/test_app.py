@@ -8,6 +8,7 @@ import time
 import urllib.request
 
 import ipywidgets as W
+import numpy as np
 import pytest
 
 from conftest import SCREENSHOTS, alive, external_urls
@@ -136,6 +137,29 @@ def test_a_bad_value_typed_in_the_app_shows_a_message(browser, app):
     box.press("Enter")
     pg.wait_for_selector("text=Not drawn", timeout=30000)
     assert pg.locator("text=Traceback").count() == 0
+    ctx.close()
+    assert not outside, "requests left the machine"
+    assert not errors
+
+
+def test_the_ring_explorers_hub_mass_moves_the_wheel_hop_and_order_one(browser, app):
+    """The second slider, the hub mass (a log slider, stepped in its exponent): five key presses, and the page must
+    show the whole status line the package gives for that mass: the wheel hop and order 1 (tyre against hub) move."""
+    ex = EXPLORERS["ring"][2]()
+    before = _text(ex.status.value)
+    hub = ex.controls["hub_mass"]
+    hub.value = hub.base ** (np.log10(hub.value) + 5 * hub.step)
+    expected = _text(ex.status.value)
+    assert expected != before
+    ctx, pg, outside, errors = _open(browser, app + "/voila/render/ring.ipynb")
+    pg.wait_for_selector(".widget-slider", timeout=60000)
+    pg.wait_for_function("() => [...document.images].some(i => i.naturalWidth > 300)", timeout=60000)
+    handle = pg.locator(".widget-slider").nth(1).locator(".noUi-handle")
+    handle.focus()
+    for _ in range(5):
+        handle.press("ArrowRight")
+    pg.wait_for_function("t => document.body.innerText.replace(/\\s+/g, ' ').includes(t)",
+                         arg=re.sub(r"\s+", " ", expected), timeout=30000)
     ctx.close()
     assert not outside, "requests left the machine"
     assert not errors
