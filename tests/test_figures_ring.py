@@ -103,14 +103,17 @@ def test_modes_images_curves_are_the_ring_and_the_infinite_belt_and_the_modal_su
                             spec.curve(f"{name}, {where}: ring by images").y, rtol=1e-4)
 
 
-def test_the_closed_belt_tends_to_the_infinite_one_where_a_wave_round_the_belt_has_died_out():
-    """At x = 0 each wave's images add ``2 q / (1 - q)`` of it, ``|q| = exp(-pi M)``: the bare belt's root 1 at the
-    top of the axis, where M > 1, leaves the input mobility within that of the infinite belt's."""
-    f = np.array([2000.0])
-    spec = fring.ring_modes_images(f=f)
-    q = np.exp(-np.pi * ring.modal_overlap(2 * np.pi * f, TABLE_1))
-    deviation = spec.curve("bare belt, x = 0: ring by images").y / spec.curve("bare belt, x = 0: infinite belt").y - 1
-    assert abs(deviation[0]) <= 2 * q[0] / (1 - q[0])
+@pytest.mark.parametrize("f", [700.0, 1000.0, 2000.0])
+def test_the_closed_belt_tends_to_the_infinite_one_where_a_wave_round_the_belt_has_died_out(f):
+    """A wave round the ring keeps ``|q| = exp(-pi M)`` of itself. At x = 0 the images add ``2 q / (1 - q)`` of the
+    direct wave; at pi R the wave from the other side arrives with it, ``2 e^{-ikL/2} / (1 - q)``: the bare belt
+    (its root 1, root 2 being evanescent) is within those of the infinite belt and of twice it."""
+    spec = fring.ring_modes_images(f=np.array([f]))
+    q = np.exp(-np.pi * ring.modal_overlap(2 * np.pi * np.array([f]), TABLE_1))[0]
+    at_force = spec.curve("bare belt, x = 0: ring by images").y / spec.curve("bare belt, x = 0: infinite belt").y
+    far = spec.curve("bare belt, x = pi R: ring by images").y / spec.curve("bare belt, x = pi R: infinite belt").y
+    assert abs(at_force[0] - 1) <= 2 * q / (1 - q)
+    assert abs(far[0] / 2 - 1) <= q / (1 - q)
 
 
 def test_ring_orders_are_the_natural_frequencies_with_the_rigid_modes_and_curvature_fading_with_order():

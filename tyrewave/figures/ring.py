@@ -117,7 +117,9 @@ def ring_modes_images(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, curvat
     (:func:`tyrewave.ring.point_mobility`, ``method="images"``); markers on them: the modal sum over ``n_modes``
     orders (``method="modes"``), the same function; grey: the infinite belt (P1 (34),
     :func:`tyrewave.belt.transfer_mobility`; on the sidewalls :func:`tyrewave.coupled.transfer_mobility`,
-    ``method="roots"``), to which the ring tends where a wave that has gone round is damped out.
+    ``method="roots"``). Where a wave that has gone once round is damped out (modal overlap M > 1,
+    :func:`tyrewave.ring.modal_overlap`) the ring tends to the infinite belt at the force, and half way round,
+    where the waves from both sides arrive together, to twice it.
 
     Parameters
     ----------
@@ -158,7 +160,7 @@ def ring_modes_images(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, curvat
             ]
     closure = "curved ring" if curvature else "flat closure"
     return FigureSpec("ring-modes-images", f"The closed belt by modes and by images ({closure})", "frequency_Hz", f,
-                      tuple(curves), "Frequency [Hz]", _MOBILITY, ylim=(1e-4, 1.0), panels=2,
+                      tuple(curves), "Frequency [Hz]", _MOBILITY, ylim=(1e-6, 1e-1), panels=2,
                       panel_titles=("bare belt", "on its sidewalls"))
 
 
