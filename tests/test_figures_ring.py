@@ -14,7 +14,7 @@ from tyrewave import BAR, TABLE_1, belt, coupled, figures, ring
 from tyrewave.figures import ring as fring
 from tyrewave.figures.render import LiveFigure
 from tyrewave.parameters import (HUB_MASS, MEASURED_BELT_RESONANCES, MEASURED_PAD_STIFFNESS, MEASURED_WHEEL_HOP,
-                                 P1_MODAL_LIMIT, P2_MODAL_LIMIT, PAD_DIAMETER, PAD_MASS, SIDEWALL_TABLE_1)
+                                 P1_TEST_TYRE, P1_MODAL_LIMIT, P2_MODAL_LIMIT, PAD_DIAMETER, PAD_MASS, SIDEWALL_TABLE_1)
 
 S = SIDEWALL_TABLE_1
 #: Far below every resonance of the rig: the wheel hop is above 10 Hz at every pressure of P2's figures (0-3 bar),
@@ -121,8 +121,11 @@ def test_ring_orders_are_the_natural_frequencies_with_the_rigid_modes_and_curvat
     assert_allclose(spec.x, np.arange(26))
     for name, sw in (("bare belt", None), ("on the sidewalls", S)):
         for closure, curved in (("flat closure", False), ("curved ring", True)):
+            options = {} if sw is None else {"model": "below"}  # the figure's sidewall: the curved membrane
             assert_allclose(spec.curve(f"{name}, {closure}").y,
-                            ring.natural_frequencies(TABLE_1, 25, sidewall=sw, curvature=curved))
+                            ring.natural_frequencies(TABLE_1, 25, sidewall=sw, curvature=curved, **options))
+    on = spec.curve("on the sidewalls, curved ring").y
+    assert np.all(np.diff(on[2:]) > 0)  # on the membrane the orders from n = 2 rise one after another
     flat, curved = spec.curve("bare belt, flat closure").y, spec.curve("bare belt, curved ring").y
     assert flat[0] == 0.0 and curved[1] == 0.0  # the free belt's rigid-body modes: uniform n = 0, translation n = 1
     shift = np.abs(curved[2:] / flat[2:] - 1)
@@ -139,6 +142,8 @@ def test_overlap_curves_marks_and_band():
     marks = dict((label, x) for x, label in spec.marks)
     assert marks["M > 1, bare"] == ring.overlap_frequency(TABLE_1)
     assert marks["M > 1, sidewalls"] == ring.overlap_frequency(TABLE_1, sidewall=S)
+    assert_allclose(spec.curve("P1's test tyre (untensioned), bare").y, ring.modal_overlap(w, P1_TEST_TYRE))
+    assert marks["M > 1, test tyre"] == ring.overlap_frequency(P1_TEST_TYRE)
     assert [marks[k] for k in marks if k.startswith("P")] == [P1_MODAL_LIMIT, P2_MODAL_LIMIT]
     for curve, key in ((bare, "M > 1, bare"), (on, "M > 1, sidewalls")):
         assert np.all(curve[f >= marks[key]] >= 1.0)  # above its mark the curve stays at or above M = 1

@@ -238,3 +238,16 @@ def test_natural_frequencies_do_not_depend_on_n_max():
     few = ring.natural_frequencies(B, 12, sidewall=S)
     many = ring.natural_frequencies(B, 40, sidewall=S)
     assert np.array_equal(few, many[:13])
+
+
+def test_rig_response_is_the_four_functions_in_one_pass():
+    w = 2 * np.pi * np.geomspace(5.0, 1000.0, 40)
+    rig = ring.rig_response(w, B, S, hub_mass=45.0)
+    assert np.allclose(rig.attenuation, ring.acceleration_ratio(w, B, S, hub_mass=45.0), rtol=1e-12)
+    assert np.allclose(rig.hub_acceleration, ring.hub_acceleration_ratio(w, B, S, hub_mass=45.0), rtol=1e-12)
+    assert np.allclose(rig.hub_force, ring.hub_force_ratio(w, B, S, hub_mass=45.0), rtol=1e-12)
+    Y = ring.point_mobility(w, B, 0.0, sidewall=S, hub_mass=45.0, curvature=True, method="images")
+    assert np.allclose(rig.mobility, Y, rtol=1e-12)
+    # Newton on the hub: its force is its mass times its acceleration, -omega^2 M u
+    u = rig.hub_acceleration * rig.mobility / (1j * w)
+    assert np.allclose(rig.hub_force, -(w**2) * 45.0 * u / B.width, rtol=1e-10)

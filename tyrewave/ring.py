@@ -56,6 +56,8 @@ curvature tyre and hub have a rigid-body mode at 0 Hz: far below every resonance
 as one body, as P2 measured.
 """
 
+from typing import NamedTuple
+
 import numpy as np
 from scipy.optimize import brentq
 
@@ -70,7 +72,7 @@ from .parameters import BELT_MODULUS_X, HUB_MASS, PAD_DIAMETER, PAD_MASS, RUBBER
 __all__ = [
     "METHODS", "image_sum", "membrane_stiffness", "order_receptance", "natural_frequencies", "point_mobility",
     "modal_overlap", "overlap_frequency", "acceleration_ratio", "hub_acceleration_ratio", "hub_force_ratio",
-    "input_accelerance", "wheel_hop_frequency", "cavity_frequencies",
+    "input_accelerance", "wheel_hop_frequency", "cavity_frequencies", "RigResponse", "rig_response",
 ]
 
 METHODS = ("modes", "images")
@@ -78,8 +80,11 @@ METHODS = ("modes", "images")
 #: Default number of ring orders of the modal sum (n = 0 ... n_modes).
 N_MODES = 200
 
-#: The step of ln f of the natural frequencies' scan for sign changes (300 points a decade).
+#: The step of ln f of the natural frequencies' scan for sign changes (300 points a decade), and the steps of
+#: the Illinois method that refines each sign change (it converges superlinearly: 12 steps reach round-off
+#: from a bracket 0.8 % wide).
 _SCAN_STEP = np.log(10.0) / 300
+_ILLINOIS_STEPS = 14
 
 
 # ---------------------------------------------------------------------------------------------------------
@@ -635,14 +640,19 @@ def natural_frequencies(belt, n_max, *, m=0, sidewall=None, curvature=False, hub
     # every sign change is a root or a pole (of the sidewall's stiffness): bisect them all at once
     i, j = np.nonzero(np.sign(values[:, :-1]) * np.sign(values[:, 1:]) < 0)
     lo, hi = np.log(grid[j]), np.log(grid[j + 1])
-    v_lo = values[i, j]
-    for _ in range(60):
-        mid = 0.5 * (lo + hi)
+    v_lo, v_hi = values[i, j], values[i, j + 1]
+    side = np.zeros(lo.shape)  # the Illinois variant of regula falsi: halve the value of an end kept twice
+    for _ in range(_ILLINOIS_STEPS):
+        mid = np.where(v_hi != v_lo, (lo * v_hi - hi * v_lo) / (v_hi - v_lo), 0.5 * (lo + hi))
+        mid = np.clip(mid, np.minimum(lo, hi), np.maximum(lo, hi))
         v_mid = F(np.exp(mid), n[i])
-        left = np.sign(v_mid) == np.sign(v_lo)
+        left = np.sign(v_mid) == np.sign(v_lo)  # the root lies between mid and hi
         lo, v_lo = np.where(left, mid, lo), np.where(left, v_mid, v_lo)
-        hi = np.where(left, hi, mid)
-    roots = np.exp(0.5 * (lo + hi))
+        hi, v_hi = np.where(left, hi, mid), np.where(left, v_hi, v_mid)
+        v_hi = np.where(left & (side > 0), 0.5 * v_hi, v_hi)
+        v_lo = np.where(~left & (side < 0), 0.5 * v_lo, v_lo)
+        side = np.where(left, 1.0, -1.0)
+    roots = np.exp(np.where(np.abs(v_lo) < np.abs(v_hi), lo, hi))
     scale = np.maximum(np.abs(values[i, j]), np.abs(values[i, j + 1]))
     real = np.abs(F(roots, n[i])) <= 1e-6 * scale
     i, roots = i[real], roots[real]
@@ -761,6 +771,51 @@ def _rig(omega, belt, sidewall, hub_mass, curvature, n_modes, tangential_stiffne
     return _Orders(omega, belt, n_modes, m=0, sidewall=sidewall, curvature=curvature, hub_mass=hub_mass,
                    tangential_stiffness=tangential_stiffness, membrane_stiffness=membrane_stiffness,
                    form="plate", options=options)
+
+
+class RigResponse(NamedTuple):
+    """What P2's accelerometers and the hub see on the closed belt with the free hub (:func:`rig_response`)."""
+
+    attenuation: np.ndarray  #: a_3 / a_2 round the belt [-] (:func:`acceleration_ratio`)
+    hub_acceleration: np.ndarray  #: a_4 / a_1 [-] (:func:`hub_acceleration_ratio`)
+    hub_force: np.ndarray  #: F_hub / F [-] (:func:`hub_force_ratio`)
+    mobility: np.ndarray  #: Y(0), velocity at the pad per line force per width [m s^-1 / (N m^-1)]
+
+
+@_fill
+def rig_response(omega, belt, sidewall, *, hub_mass=HUB_MASS, distance=None, curvature=True, method="images",
+                 n_modes=N_MODES, tangential_stiffness=None, membrane_stiffness=None, **options):
+    r"""P2's rig on the closed belt in one pass: a_3 / a_2, a_4 / a_1, F_hub / F and the pad's mobility.
+
+    The sidewall, the orders and the hub's system are solved once for all four (the explorer's speed);
+    each is the same as its own function's: :func:`acceleration_ratio`, :func:`hub_acceleration_ratio`,
+    :func:`hub_force_ratio` and :func:`point_mobility` at x = 0.
+
+    .. math::
+
+        rac{a_3}{a_2} = rac{w(\pi R)}{w(0)}, \qquad rac{a_4}{a_1} = rac{u}{w(0)}, \qquad
+        Y(0) = i\omega\,rac{w(0)}{p}
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequency [rad/s], > 0.
+    distance : float, optional
+        Distance of a_3 round the belt [m]; pi R (the far side) by default.
+{RIG}
+
+    Returns
+    -------
+    RigResponse
+        ``attenuation``, ``hub_acceleration``, ``hub_force`` [-] and ``mobility`` [m s^-1 / (N m^-1)], each of
+        the shape of omega, under ``exp(+i omega t)``.
+    """
+    orders = _rig(omega, belt, sidewall, hub_mass, curvature, n_modes, tangential_stiffness, membrane_stiffness,
+                  options)
+    x = np.pi * belt.radius if distance is None else distance
+    w = orders.displacement(_positions(np.array([0.0, x]), belt), method)
+    return RigResponse(w[..., 1] / w[..., 0], orders.hub_displacement() / w[..., 0], orders.hub_force(),
+                       1j * orders.w * w[..., 0])
 
 
 @_fill

@@ -15,7 +15,7 @@ import numpy as np
 from .. import belt as _belt
 from .. import coupled as _coupled
 from .. import ring as _ring
-from ..parameters import (BAR, HUB_MASS, LOSS_FACTOR, MEASURED_BELT_RESONANCES, MEASURED_PAD_STIFFNESS,
+from ..parameters import (BAR, HUB_MASS, P1_TEST_TYRE, LOSS_FACTOR, MEASURED_BELT_RESONANCES, MEASURED_PAD_STIFFNESS,
                           MEASURED_WHEEL_HOP, P1_MODAL_LIMIT, P2_MODAL_LIMIT, PAD_DIAMETER, PAD_MASS,
                           SIDEWALL_TABLE_1, TABLE_1)
 from ._spec import (DASH_DOT, DASHED, DOTTED, PRESSURE_STYLES, SHORT_DASH, SOLID, Curve, FigureSpec, register,
@@ -165,12 +165,15 @@ def ring_modes_images(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, curvat
 
 
 @register("ring-orders")
-def ring_orders(belt=TABLE_1, *, sidewall=SIDEWALL_TABLE_1, n_max=25, **options):
+def ring_orders(belt=TABLE_1, *, sidewall=SIDEWALL_TABLE_1, n_max=25, model="below", **options):
     """The ring's natural frequencies against order n, flat and curved closure, bare and on the sidewalls.
 
     :func:`tyrewave.ring.natural_frequencies` (lossless): order n fits n whole wavelengths round the belt. A
     rigid-body mode is at 0 Hz (the bare flat belt's n = 0, the bare curved ring's n = 1); on the sidewalls
-    n = 0 is the whole belt bouncing on them (flat) or breathing against its hoop stiffness (curved).
+    n = 0 is the whole belt bouncing on them (flat) or breathing against its hoop stiffness (curved). The
+    sidewall is the curved membrane of P2 section 2 at every order (``model="below"``): above its ring frequency
+    the straightened sidewall's own resonances give every order roots of their own, and the lowest is then a
+    sidewall's mode, not the belt's (:func:`tyrewave.ring.natural_frequencies`).
 
     Parameters
     ----------
@@ -180,8 +183,10 @@ def ring_orders(belt=TABLE_1, *, sidewall=SIDEWALL_TABLE_1, n_max=25, **options)
         The sidewall (:class:`tyrewave.parameters.Sidewall`); P1 Table 1's by default.
     n_max : int, optional
         The highest order, >= 1; 25 by default.
+    model : {"below", "switch", "above"}, optional
+        The sidewall model (:class:`tyrewave.coupled.Options`); ``"below"`` by default (above).
     **options
-        The sidewall's options (:class:`tyrewave.coupled.Options`, e.g. ``model="below"``).
+        The sidewall's other options (:class:`tyrewave.coupled.Options`).
 
     Returns
     -------
@@ -191,7 +196,7 @@ def ring_orders(belt=TABLE_1, *, sidewall=SIDEWALL_TABLE_1, n_max=25, **options)
     n = np.arange(int(n_max) + 1)
     curves = []
     for name, sw, ls, grey, opts in (("bare belt", None, DASHED, "0.45", {}),
-                                     ("on the sidewalls", sidewall, SOLID, "black", options)):
+                                     ("on the sidewalls", sidewall, SOLID, "black", {"model": model, **options})):
         for closure, curved, marker in (("flat closure", False, "s"), ("curved ring", True, "o")):
             fn = _ring.natural_frequencies(belt, int(n_max), sidewall=sw, curvature=curved, **opts)
             # the curved ring's open circles round the flat closure's squares: where they coincide both show
@@ -204,8 +209,8 @@ def ring_orders(belt=TABLE_1, *, sidewall=SIDEWALL_TABLE_1, n_max=25, **options)
 
 
 @register("ring-overlap")
-def ring_overlap(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, **options):
-    """The modal overlap factor M(f) of the closed belt, bare and on its sidewalls.
+def ring_overlap(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, test_tyre=P1_TEST_TYRE, **options):
+    """The modal overlap factor M(f) of the closed belt, bare and on its sidewalls, and of P1's test tyre, bare.
 
     :func:`tyrewave.ring.modal_overlap`: a ring mode's half-power bandwidth over the spacing of the orders,
     ``2 R |Im k_1|``. Where M > 1 the modes merge and the closed belt responds as the infinite one. Marked: where
@@ -221,22 +226,25 @@ def ring_overlap(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, **options):
         Frequencies [Hz], > 0; 10 Hz - 2 kHz (300 points) by default.
     sidewall : Sidewall, optional
         The sidewall (:class:`tyrewave.parameters.Sidewall`); P1 Table 1's by default.
+    test_tyre : Belt, optional
+        P1's empty test tyre of section 5 (:data:`tyrewave.parameters.P1_TEST_TYRE`, untensioned) by default.
     **options
         The sidewall's options (:class:`tyrewave.coupled.Options`).
 
     Returns
     -------
     FigureSpec
-        M [-] bare and on the sidewalls, and the line M = 1.
+        M [-] of the test tyre, bare and on the sidewalls, and the line M = 1.
     """
     f = spectrum_axis(f, 10.0, 2000.0, 300)
     w = 2 * np.pi * f
     curves = (
+        Curve("P1's test tyre (untensioned), bare", "-", _ring.modal_overlap(w, test_tyre), style(DASH_DOT, "0.45")),
         Curve("bare belt", "-", _ring.modal_overlap(w, belt), style(DASHED)),
         Curve("on the sidewalls", "-", _ring.modal_overlap(w, belt, sidewall=sidewall, **options), style(SOLID)),
         Curve("M = 1: the modes merge", "-", np.ones(f.shape), style(DOTTED, "0.45", 1.0)),
     )
-    marks = ((_ring.overlap_frequency(belt), "M > 1, bare"),
+    marks = ((_ring.overlap_frequency(test_tyre), "M > 1, test tyre"), (_ring.overlap_frequency(belt), "M > 1, bare"),
              (_ring.overlap_frequency(belt, sidewall=sidewall, **options), "M > 1, sidewalls"),
              (P1_MODAL_LIMIT, f"P1, {P1_MODAL_LIMIT:g} Hz"), (P2_MODAL_LIMIT, f"P2, {P2_MODAL_LIMIT:g} Hz"))
     cut_on = _coupled.belt_sidewall_resonance(belt, sidewall)
@@ -528,8 +536,8 @@ def ring_rig(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, pressure_bar=2.
     """P2's rig on the closed belt: |a_3 / a_2| round the belt, |a_4 / a_1| and |F_hub / F| to the free hub.
 
     The ring explorer's figure: :func:`tyrewave.ring.acceleration_ratio`, :func:`tyrewave.ring.hub_acceleration_ratio`
-    and :func:`tyrewave.ring.hub_force_ratio` (curved ring, free hub, by images), from the ring's point mobility at
-    the pad and the far side (:func:`tyrewave.ring.point_mobility`) and the hub's force, with the ring orders n = 0 ...
+    and :func:`tyrewave.ring.hub_force_ratio` (curved ring, free hub, by images) in one pass
+    (:func:`tyrewave.ring.rig_response`), with the ring orders n = 0 ...
     :data:`ORDER_MARKS` marked at their natural frequencies (:func:`tyrewave.ring.natural_frequencies`, curved,
     lossless; order 1 with the hub) where they stand apart as resonances: an order whose modal overlap factor is
     1 or more (:func:`tyrewave.ring.modal_overlap`) has merged with its neighbours and is not marked.
@@ -563,17 +571,11 @@ def ring_rig(belt=TABLE_1, f=None, *, sidewall=SIDEWALL_TABLE_1, pressure_bar=2.
     f = spectrum_axis(f, 10.0, 1000.0, 300)
     w = 2 * np.pi * f
     b, s = rig_at(pressure_bar, belt, sidewall, loss_factor=loss_factor)
-    # two calls where acceleration_ratio, hub_acceleration_ratio and hub_force_ratio would solve the sidewall
-    # three times (the explorer's speed): the pad point and the far side in one, and the hub's force, whose own
-    # equation of motion F_hub = M a_4 = -omega^2 M u gives the hub's displacement u per line force per width
-    Y = _ring.point_mobility(w, b, np.array([0.0, np.pi * b.radius]), sidewall=s, method="images", curvature=True,
-                             hub_mass=M, n_modes=n_modes)
-    F_hub = _ring.hub_force_ratio(w, b, s, hub_mass=M, n_modes=n_modes)
-    u = -F_hub * b.width / (w**2 * M)
+    rig = _ring.rig_response(w, b, s, hub_mass=M, n_modes=n_modes)  # the sidewall solved once for all three
     curves = (
-        Curve("a3 / a2 round the closed belt", "-", np.abs(Y[:, 1] / Y[:, 0]), style(SOLID)),
-        Curve("a4 / a1 hub per pad", "-", np.abs(u / (Y[:, 0] / (1j * w))), style(DASHED), panel=1),
-        Curve("F_hub / F into the free hub", "-", np.abs(F_hub), style(DASH_DOT, "0.35"), panel=1),
+        Curve("a3 / a2 round the closed belt", "-", np.abs(rig.attenuation), style(SOLID)),
+        Curve("a4 / a1 hub per pad", "-", np.abs(rig.hub_acceleration), style(DASHED), panel=1),
+        Curve("F_hub / F into the free hub", "-", np.abs(rig.hub_force), style(DASH_DOT, "0.35"), panel=1),
     )
     return FigureSpec("ring-rig", f"P2's rig on the closed belt with a free {hub_mass:g} kg hub, {pressure_bar:g} bar",
                       "frequency_Hz", f, curves, "Frequency [Hz]", "Ratio [-]", ylim=(1e-4, 30.0), panels=2,
