@@ -17,6 +17,7 @@ parts:
       - file: book/sidewall_dynamic
       - file: book/coupled
       - file: book/tyre_test
+      - file: book/ring
       - file: book/whole_model
   - caption: Exercises
     chapters:
