@@ -141,8 +141,9 @@ def _inputs(belt, omega):
 
 def _numeric(matrix, belt, omega, n, values):
     """A derived matrix at omega (array) and order n, as an array omega.shape + matrix.shape."""
-    names = ("R", "N", "Em", "B", "K", "Kt", "mu", "omega", "n", "M", "b", "S", "rhoI")
+    names = ("R", "N", "Em", "B", "K", "Kt", "KT", "Kh", "mu", "omega", "n", "M", "b", "S", "rhoI")
     args = dict(R=belt.radius, mu=belt.mass_per_area, omega=omega, n=n, M=HUB_MASS, b=belt.width,
+                KT=values.get("KT", values["K"]), Kh=values.get("Kh", values["K"]),
                 **{k: values[k] for k in ("N", "Em", "B", "K", "Kt", "S", "rhoI")})
     if not np.isfinite(args["S"]):
         args["S"] = 1.0  # the Euler matrix has no S
@@ -209,13 +210,29 @@ def test_tyre_and_hub_translating_together_is_a_null_vector_at_zero_frequency(hu
     assert reduced.subs(positive) != 0  # a simple root: one rigid-body mode
 
 
+def _two_port(belt, omega):
+    """The radial sidewalls' transfer and hub-end stiffness per area at k_x = 0 [N/m^3] (P2 (65))."""
+    _, K_tr, K_hub = coupled.pad_stiffness(omega, SIDEWALL_TABLE_1, pad_diameter=0.5)  # 2 b_p = 1: per length
+    return 2 * K_tr / belt.width, 2 * K_hub / belt.width
+
+
 def _hub_inverse(hub, omega):
     values = _inputs(TABLE_1, omega)
-    # the Timoshenko order 1 in the upper block (B k^4 -> Q, exact: see the test above)
+    # the Timoshenko order 1 in the upper block (B k^4 -> Q, exact: see the test above), the sidewall a two-port
     order = derivations.ring_order_matrix()
-    H = hub["matrix"].copy()
+    H = hub["two_port"].copy()
     H[:2, :2] = order["timoshenko"].subs(R_["n"], 1)
-    return np.linalg.inv(_numeric(H, TABLE_1, omega, 1, values))
+    K_tr, K_hub = _two_port(TABLE_1, omega)
+    return np.linalg.inv(_numeric(H, TABLE_1, omega, 1, {**values, "KT": K_tr, "Kh": K_hub}))
+
+
+def test_the_two_port_is_the_spring_when_its_three_stiffnesses_are_one(hub):
+    """K_T = K_h = K: the sidewall without inertia, the spring (1/2) K (w - w_rim)^2; and so it is at 0 Hz."""
+    assert (hub["two_port"].subs({R_["KT"]: R_["K"], R_["Kh"]: R_["K"]}) - hub["matrix"]).applyfunc(
+        sp.simplify) == sp.zeros(3, 3)
+    K_tr, K_hub = _two_port(TABLE_1, np.array([0.0]))
+    K0 = 2 * sw.dynamic_stiffness(0.0, SIDEWALL_TABLE_1) / TABLE_1.width
+    assert_allclose([K_tr[0], K_hub[0]], [K0, K0], rtol=1e-12)
 
 
 def test_order_receptance_with_the_free_hub_is_the_derived_3x3(hub):
@@ -246,12 +263,18 @@ def test_hub_force_is_the_hubs_inertia_from_the_derived_3x3(hub):
 
 
 def test_far_below_the_wheel_hop_the_hub_takes_its_share_of_a_rigid_body(hub):
-    """omega -> 0: tyre and hub accelerate together, F_hub / F -> M / (M + mu 2 pi R b)."""
+    """omega -> 0: tyre and hub accelerate together, F_hub / F -> M / (M + mu 2 pi R b + m_dyn pi R 2).
+
+    The sidewalls' radial inertia m_dyn per length (in their input stiffness K_s(0) - omega^2 m_dyn, the
+    transfer and hub-end stiffness being K_s(0)) rides with the belt's edge, seen through cos^2 theta.
+    """
     omega = 2 * np.pi * np.array([1e-3, 1e-2])
     h31 = _hub_inverse(hub, omega)[:, 2, 0]
     ratio = -(omega**2) * HUB_MASS * h31 / (np.pi * TABLE_1.radius * TABLE_1.width)
-    belt_mass = TABLE_1.mass_per_area * 2 * np.pi * TABLE_1.radius * TABLE_1.width
-    assert_allclose(ratio, HUB_MASS / (HUB_MASS + belt_mass), rtol=1e-6)
+    L = 2 * np.pi * TABLE_1.radius
+    rig = HUB_MASS + TABLE_1.mass_per_area * L * TABLE_1.width + sw.dynamic_mass(
+        sw.equilibrium_angle(SIDEWALL_TABLE_1), SIDEWALL_TABLE_1) * L
+    assert_allclose(ratio, HUB_MASS / rig, rtol=1e-6)
 
 
 @pytest.mark.parametrize("hub_mass", [None, HUB_MASS])
@@ -260,15 +283,17 @@ def test_curved_natural_frequencies_are_roots_of_the_derived_determinant(hub_mas
     b0 = TABLE_1.lossless()
     s0 = replace(SIDEWALL_TABLE_1, bending_loss_factor=0.0, tension_loss_factor=0.0)
     f = ring.natural_frequencies(b0, 6, sidewall=SIDEWALL_TABLE_1, curvature=True, hub_mass=hub_mass)
-    order, hub = derivations.ring_order_matrix()["timoshenko"], derivations.ring_hub_matrix()["matrix"]
+    order, two_port = derivations.ring_order_matrix()["timoshenko"], derivations.ring_hub_matrix()["two_port"]
     for n in range(1, 7):
         omega = 2 * np.pi * f[n] * np.array([1 - 1e-7, 1 + 1e-7])
         Ks = coupled.sidewall_stiffness(omega, b0, s0, m=0, kx=np.full(2, n / b0.radius))
         values = {**_inputs(b0, omega), "Ks": Ks, "K": 2 * Ks / b0.width,
                   "Kt": 2 * sw.tangential_stiffness(s0) / b0.width, "Em": ring.membrane_stiffness(b0).real}
         if hub_mass is not None and n == 1:
-            H = hub.copy()
+            H = two_port.copy()
             H[:2, :2] = order.subs(R_["n"], 1)
+            _, K_tr, K_hub = coupled.pad_stiffness(omega, s0, pad_diameter=0.5)
+            values = {**values, "KT": 2 * K_tr / b0.width, "Kh": 2 * K_hub / b0.width}
         else:
             H = order
         det = np.linalg.det(_numeric(H, b0, omega, n, values))

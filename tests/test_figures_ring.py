@@ -11,6 +11,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from tyrewave import BAR, TABLE_1, belt, coupled, figures, ring
+from tyrewave import sidewall as tsw
 from tyrewave.figures import ring as fring
 from tyrewave.figures.render import LiveFigure
 from tyrewave.parameters import (HUB_MASS, MEASURED_BELT_RESONANCES, MEASURED_PAD_STIFFNESS, MEASURED_WHEEL_HOP,
@@ -166,9 +167,11 @@ def test_rebuilt_fig20_is_the_rings_accelerance_and_tends_to_the_whole_rigs_mass
     assert_allclose(spec.curves[0].y, np.abs(ring.input_accelerance(w, b, s)))
     assert_allclose(spec.curves[1].y, np.abs(coupled.input_accelerance(w, b, s)))
     assert_allclose(spec.curves[2].y, w**2 / MEASURED_PAD_STIFFNESS)
-    # far below the wheel hop the pad drives hub, belt and its own mass beyond the belt under it as one body
-    rig = HUB_MASS + b.mass_per_area * b.width * 2 * np.pi * b.radius + PAD_MASS - b.mass_per_area * b.width * \
-        PAD_DIAMETER
+    # far below the wheel hop the pad drives hub, belt, the sidewalls' radial inertia (through cos^2 theta) and
+    # its own mass beyond the belt under it as one body
+    L = 2 * np.pi * b.radius
+    rig = (HUB_MASS + b.mass_per_area * b.width * L + tsw.dynamic_mass(tsw.equilibrium_angle(s), s) * L + PAD_MASS
+           - b.mass_per_area * b.width * PAD_DIAMETER)
     assert_allclose(spec.curves[3].y, 1 / rig)
     assert_allclose(spec.curves[0].y, 1 / rig, rtol=1e-3)
 

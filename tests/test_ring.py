@@ -152,7 +152,9 @@ def test_free_hub_low_frequency_limits():
     assert np.allclose(a32, -1.0, atol=2e-3)  # radial accelerometers: the far side moves inwards
     assert np.allclose(a41, 1.0, atol=2e-3)
     tyre = B.mass_per_area * B.width * L
-    assert np.allclose(ring.hub_force_ratio(w, B, S), 30.0 / (30.0 + tyre), rtol=2e-3)
+    m_dyn = sw.dynamic_mass(sw.equilibrium_angle(S), S)  # the sidewalls' radial inertia, through cos^2 theta
+    assert ring.rig_mass(B, S) == pytest.approx(30.0 + tyre + m_dyn * L)
+    assert np.allclose(ring.hub_force_ratio(w, B, S), 30.0 / ring.rig_mass(B, S), rtol=2e-3)
     held = ring.hub_force_ratio(w, B, S, hub_mass=None)
     assert np.allclose(held, 1.0, atol=2e-3)  # statically the rim takes all the force
     assert np.allclose(ring.hub_force_ratio(w, B, S, hub_mass=np.inf), held)

@@ -993,20 +993,22 @@ def ring_symbols():
     -------
     dict of str to sympy.Symbol
         ``"R"`` (the belt's radius [m]), ``"N"`` (the hoop prestress per width [N/m], real: negative is
-        compression), ``"p"`` (the internal pressure [Pa], real), ``"Em"`` (the membrane stiffness per width
-        E_m [N/m]), ``"B"``, ``"S"``, ``"rhoI"`` (bending [N m] and shear [N/m] stiffness, rotary inertia [kg]
-        per width, as in :func:`symbols`), ``"K"``, ``"Kt"`` (the radial and circumferential foundations per
-        area [N/m^3]), ``"mu"`` (the mass per area [kg/m^2]), ``"omega"`` [rad/s], ``"M"`` (the hub's mass
-        [kg]), ``"b"`` (the belt's width [m]), ``"n"`` (the ring order, an integer >= 1), ``"k"`` (its
-        wavenumber n / R [rad/m]), ``"theta"``, ``"t"`` (the angle round the ring [rad], time [s]),
-        ``"epsilon"`` (the bookkeeping amplitude of the expansion) and ``"W"``, ``"V"``, ``"Psi"``, ``"u"``
-        (the amplitudes of w, v, the cross-section's rotation psi and the hub's translation).
+        compression), ``"p"`` (the internal pressure [Pa], real), ``"Em"`` (the membrane stiffness per width E_m
+        [N/m]), ``"B"``, ``"S"``, ``"rhoI"`` (bending [N m] and shear [N/m] stiffness, rotary inertia [kg] per
+        width, as in :func:`symbols`), ``"K"``, ``"Kt"`` (the radial and circumferential foundations per area
+        [N/m^3]), ``"KT"``, ``"Kh"`` (the radial sidewall's transfer and hub-end stiffness per area as a two-
+        port [N/m^3], :func:`ring_hub_matrix`), ``"mu"`` (the mass per area [kg/m^2]), ``"omega"`` [rad/s],
+        ``"M"`` (the hub's mass [kg]), ``"b"`` (the belt's width [m]), ``"n"`` (the ring order, an integer >=
+        1), ``"k"`` (its wavenumber n / R [rad/m]), ``"theta"``, ``"t"`` (the angle round the ring [rad], time
+        [s]), ``"epsilon"`` (the bookkeeping amplitude of the expansion) and ``"W"``, ``"V"``, ``"Psi"``,
+        ``"u"`` (the amplitudes of w, v, the cross-section's rotation psi and the hub's translation).
     """
     s = symbols()
-    R, Em, K, Kt, M = sp.symbols("R E_m K K_t M", positive=True)
+    R, Em, K, Kt, M, KT, Kh = sp.symbols("R E_m K K_t M K_T K_h", positive=True)
     return {
         "R": R, "N": sp.Symbol("N", real=True), "p": sp.Symbol("p", real=True), "Em": Em,
-        "B": s["B"], "S": s["S"], "rhoI": s["rhoI"], "K": K, "Kt": Kt, "mu": s["mu"], "omega": s["omega"],
+        "B": s["B"], "S": s["S"], "rhoI": s["rhoI"], "K": K, "Kt": Kt, "KT": KT, "Kh": Kh, "mu": s["mu"],
+        "omega": s["omega"],
         "M": M, "b": s["b"], "n": sp.Symbol("n", integer=True, positive=True), "k": sp.Symbol("k", positive=True),
         "theta": sp.Symbol("theta", real=True), "t": sp.Symbol("t", real=True), "epsilon": sp.Symbol("epsilon"),
         "W": sp.Symbol("W"), "V": sp.Symbol("V"), "Psi": sp.Symbol("Psi"), "u": sp.Symbol("u"),
@@ -1236,6 +1238,12 @@ def ring_hub_matrix():
         \mathbf{H} = \begin{bmatrix} A_{1,ww} & A_{1,wv} & -K \\ A_{1,wv} & A_{1,vv} & K_t \\
         -K & K_t & K + K_t - \omega^2 \dfrac{M}{\pi R b} \end{bmatrix}
 
+    The sidewall with inertia is a two-port, not a spring (P2 (65)): per area its input stiffness K at the belt,
+    its transfer stiffness K_T and its hub-end stiffness K_h make the energy
+    ``(1/2) [K w^2 - 2 K_T w w_rim + K_h w_rim^2]``, which is the spring's ``(1/2) K (w - w_rim)^2`` when
+    ``K_T = K_h = K`` (statically, or without inertia). ``"two_port"`` is H with ``-K_T`` in the coupling and
+    ``K_h`` for K in the hub's entry.
+
     A line force F per width on the belt at theta = 0 does the work ``F w(0) = F W``, so
     ``pi R H (W, V, u)^T = (F, 0, 0)^T``: ``W = (2 / L) F [H^{-1}]_{11}``, ``u = (2 / L) F [H^{-1}]_{31}``
     with L = 2 pi R. At omega = 0 the tyre translating with the hub, ``W = -V = u``, is a null vector:
@@ -1247,7 +1255,8 @@ def ring_hub_matrix():
         ``"matrix"``: H (sympy.Matrix [N/m^3], A_1 of :func:`ring_order_matrix` in its upper block);
         ``"order_matrix"``: that A_1; ``"null_vector"``: ``H(omega = 0) (1, -1, 1)^T`` (zeros);
         ``"determinant"``: ``det H`` factored (omega^2 is a factor); ``"coupling"``: the (W, u) and (V, u)
-        entries for a general order n (sympy Piecewise, 0 unless n = 1).
+        entries for a general order n (sympy Piecewise, 0 unless n = 1); ``"two_port"``: H with the sidewall
+        as a two-port (K_T, K_h).
     """
     r = ring_symbols()
     th, n, w = r["theta"], r["n"], r["omega"]
@@ -1256,8 +1265,11 @@ def ring_hub_matrix():
     H = (stiffness - w**2 * mass).applyfunc(sp.simplify)
     general = ((0, "W", sp.cos(n * th)), (1, "V", sp.sin(n * th)), (3, "u", sp.Integer(1)))
     coupling, _ = _order_system(general, hub=True)
+    two_port = H.copy()
+    two_port[0, 2] = two_port[2, 0] = -r["KT"]
+    two_port[2, 2] = sp.simplify(H[2, 2] - r["K"] + r["Kh"])
     return {
-        "matrix": H, "order_matrix": ring_order_matrix()["matrix"].subs(r["n"], 1),
+        "matrix": H, "two_port": two_port, "order_matrix": ring_order_matrix()["matrix"].subs(r["n"], 1),
         "null_vector": sp.simplify(H.subs(w, 0) * sp.Matrix([1, -1, 1])),
         "determinant": sp.factor(H.det()), "coupling": (coupling[0, 2], coupling[1, 2]),
     }

@@ -51,7 +51,10 @@ derives A_n from the energy.
 The free hub
 ------------
 A rigid hub of mass M on the two sidewalls, the rim translating by u along the force: the foundations
-see ``w - u cos theta``, ``v + u sin theta``. Only order n = 1 couples to u (a 3 x 3 system), and with
+see ``w - u cos theta``, ``v + u sin theta``. The radial sidewall, whose stiffness carries its own inertia,
+is a two-port (P2 (65), :func:`tyrewave.coupled.pad_stiffness` at k_x = 0): its input stiffness holds the
+belt, its transfer stiffness passes force to the rim, its hub-end stiffness holds the rim (all three the
+static K_s(0) at 0 Hz); the circumferential one is a spring. Only order n = 1 couples to u (a 3 x 3 system), and with
 curvature tyre and hub have a rigid-body mode at 0 Hz: far below every resonance the whole rig moves
 as one body, as P2 measured.
 """
@@ -73,6 +76,7 @@ __all__ = [
     "METHODS", "image_sum", "membrane_stiffness", "order_receptance", "natural_frequencies", "point_mobility",
     "modal_overlap", "overlap_frequency", "acceleration_ratio", "hub_acceleration_ratio", "hub_force_ratio",
     "input_accelerance", "wheel_hop_frequency", "cavity_frequencies", "RigResponse", "rig_response",
+    "rig_mass",
 ]
 
 METHODS = ("modes", "images")
@@ -179,6 +183,20 @@ def _sidewall_ks(w, belt, sidewall, m, options, kx=None):
     return _coupled.sidewall_stiffness(w, belt, sidewall, m=m, kx=kx, **options)
 
 
+def _hub_end(w, belt, sidewall, K, options):
+    """The sidewalls' transfer and hub-end stiffness per area [N/m^3], the rim moving as a whole (k_x = 0).
+
+    The sidewall with its inertia is a two-port between belt and rim (:func:`tyrewave.coupled.pad_stiffness`,
+    P2 (65)): its input stiffness K is the foundation under the belt; what it passes to the rim, and the rim's
+    own end, are its transfer and hub-end stiffness. Without a sidewall there is nothing between belt and rim.
+    """
+    if sidewall is None:
+        return np.zeros(np.shape(w), complex), np.zeros(np.shape(w), complex)
+    model, bending = options.get("model", "switch"), options.get("bending", True)
+    _, K_tr, K_hub = _coupled.pad_stiffness(w, sidewall, pad_diameter=0.5, model=model, bending=bending)  # per length
+    return 2 * K_tr / belt.width, 2 * K_hub / belt.width
+
+
 def _tangential(belt, sidewall, tangential_stiffness, m):
     """K_t' per area of both sidewalls for mode m [N/m^3]."""
     if tangential_stiffness is None:
@@ -232,6 +250,7 @@ class _Orders:
         self.Ks = _sidewall_ks(self.w, belt, sidewall, self.m, dict(options))
         self.K = sidewall_modal_stiffness(belt, self.Ks, m=self.m)
         self.Kt = _tangential(belt, sidewall, tangential_stiffness, self.m)
+        self.K_transfer, self.K_hub = _hub_end(self.w, belt, sidewall, self.K, options)
         self.Em = _membrane(belt, membrane_stiffness)
         self._hub_cache = None
 
@@ -264,7 +283,8 @@ class _Orders:
         return self._hub_cache
 
     def _hub_block(self):
-        belt, w, K, Kt = self.belt, self.w, self.K, self.Kt
+        belt, w, Kt = self.belt, self.w, self.Kt
+        K_tr, K_hub = self.K_transfer, self.K_hub
         shape = w.shape
         zero = np.zeros(shape, complex)
         if self.curvature:
@@ -276,14 +296,14 @@ class _Orders:
                 det = Aww * Avv - Awv**2
                 return Avv / det, -Awv / det, zero
             return 1.0 / Aww, zero, zero
-        Huu = K + (Kt if self.curvature else 0.0) - w**2 * self.hub_mass / (belt.width * np.pi * belt.radius)
+        Huu = K_hub + (Kt if self.curvature else 0.0) - w**2 * self.hub_mass / (belt.width * np.pi * belt.radius)
         if not self.curvature:
-            det = Aww * Huu - K**2
-            return Huu / det, zero, K / det
+            det = Aww * Huu - K_tr**2
+            return Huu / det, zero, K_tr / det
         H = np.empty(shape + (3, 3), dtype=complex)
-        H[..., 0, 0], H[..., 0, 1], H[..., 0, 2] = Aww, Awv, -K
+        H[..., 0, 0], H[..., 0, 1], H[..., 0, 2] = Aww, Awv, -K_tr
         H[..., 1, 0], H[..., 1, 1], H[..., 1, 2] = Awv, Avv, Kt
-        H[..., 2, 0], H[..., 2, 1], H[..., 2, 2] = -K, Kt, Huu
+        H[..., 2, 0], H[..., 2, 1], H[..., 2, 2] = -K_tr, Kt, Huu
         e = np.zeros(shape + (3, 1), dtype=complex)
         e[..., 0, 0] = 1.0
         h = np.linalg.solve(H, e)[..., 0]
@@ -297,7 +317,7 @@ class _Orders:
         """Force the sidewalls deliver to the hub per force on the belt, F_hub / F [-]."""
         h11, h21, h31 = self.hub
         Kt = self.Kt if self.curvature else 0.0
-        return self.K * (h11 - h31) - Kt * (h21 + h31)
+        return self.K_transfer * h11 - self.K_hub * h31 - Kt * (h21 + h31)
 
     def _cosine_sum(self, coefficients, n, theta):
         """``(1 / L) sum_n eps_n c_n cos(n theta)`` over the orders n (last axis of c), at the angles theta."""
@@ -561,6 +581,8 @@ def _characteristic(f, n, belt, sidewall, m, curvature, hub_mass, Kt, Em, form, 
     w = np.broadcast_to(w, kx.shape)
     Ks = np.real(_sidewall_ks(w, belt, sidewall, m, dict(options), kx=None if sidewall is None else kx)) + 0j
     K = np.real(sidewall_modal_stiffness(belt, Ks, m=m))
+    if hub_mass is not None:
+        K_tr, K_hub = (np.real(k) for k in _hub_end(w, belt, sidewall, K, options))
     B, s, N = (np.real(v) for v in belt_moduli(belt))
     R2 = belt.radius**2
     a, b, c = _belt.dispersion_coefficients(w, belt, m=m, sidewall_stiffness=Ks, form=form)
@@ -570,8 +592,8 @@ def _characteristic(f, n, belt, sidewall, m, curvature, hub_mass, Kt, Em, form, 
     if not curvature:
         if hub_mass is None:
             return D
-        Huu = K - w**2 * hub_mass / (belt.width * np.pi * belt.radius)
-        return np.where(n == 1, D * Huu - K**2 * scale, D)
+        Huu = K_hub - w**2 * hub_mass / (belt.width * np.pi * belt.radius)
+        return np.where(n == 1, D * Huu - K_tr**2 * scale, D)
     nn = np.maximum(n, 1)
     Q = kx**2 * Rk  # Q (1 + s R)
     Aww = D + Em / R2 * scale
@@ -579,9 +601,9 @@ def _characteristic(f, n, belt, sidewall, m, curvature, hub_mass, Kt, Em, form, 
     Avv = Q / nn**2 + ((Em + N) * nn**2 / R2 + Kt - w**2 * belt.mass_per_area) * scale
     det = Aww * Avv - Awv**2
     if hub_mass is not None:  # rows 1 and 2 of the 3 x 3 (W, V, u) times the scale
-        Huu = K + Kt - w**2 * hub_mass / (belt.width * np.pi * belt.radius)
-        Kk, Kh = K * scale, Kt * scale
-        det3 = Aww * (Avv * Huu - Kh * Kt) - Awv * (Awv * Huu + Kh * K) - Kk * (Awv * Kt + Avv * K)
+        Huu = K_hub + Kt - w**2 * hub_mass / (belt.width * np.pi * belt.radius)
+        Kk, Kh = K_tr * scale, Kt * scale
+        det3 = Aww * (Avv * Huu - Kh * Kt) - Awv * (Awv * Huu + Kh * K_tr) - Kk * (Awv * Kt + Avv * K_tr)
         det = np.where(n == 1, det3, det)
     return np.where(n == 0, Aww, det)
 
@@ -886,9 +908,10 @@ def hub_force_ratio(omega, belt, sidewall, *, hub_mass=HUB_MASS, curvature=True,
 
     .. math::
 
-        \frac{F_{hub}}{F} = K\,(h_{11} - h_{31}) - K_t'\,(h_{21} + h_{31}),
+        \frac{F_{hub}}{F} = K_T\,h_{11} - K_h\,h_{31} - K_t'\,(h_{21} + h_{31}),
 
-    h the first column of the inverse of order 1's system (W, V, u), K and K_t' the foundations.
+    h the first column of the inverse of order 1's system (W, V, u), K_T and K_h the radial sidewalls'
+    transfer and hub-end stiffness per area (a two-port), K_t' the circumferential foundation.
     With the free hub it is ``-omega^2 M u / F``, the hub's inertia force; with the hub held
     (``hub_mass=None``) the reaction at the rim, 1 statically. The counterpart of
     :func:`tyrewave.coupled.hub_force_ratio` for the infinite belt.
@@ -1000,6 +1023,40 @@ def wheel_hop_frequency(belt, sidewall, *, hub_mass=HUB_MASS, curvature=True, f_
         raise ValueError(f"no wheel hop below f_max = {f_max!r} Hz: raise f_max")
     j = up[0]
     return float(brentq(lambda x: float(receptance(x)[0]), f[j], f[j + 1], xtol=1e-10))
+
+
+def rig_mass(belt, sidewall, *, hub_mass=HUB_MASS):
+    r"""The mass P2's rig moves as one body far below the wheel hop [kg]: hub, belt and the sidewalls' share.
+
+    In the rigid translation u every point of the ring moves by ``u cos theta`` radially and
+    ``-u sin theta`` round. The belt moves with all its mass; the sidewalls' radial inertia is the dynamic mass
+    m_dyn per length that each lends the belt's edge (:func:`tyrewave.sidewall.dynamic_mass`, P2 (27)), seen
+    through ``cos^2 theta``, whose mean round the ring is 1/2; the circumferential sidewall is a spring:
+
+    .. math::
+
+        m_{rig} = M + 2\pi R\,b\,\mu_x + 2\,\pi R\,m_{dyn}
+
+    Parameters
+    ----------
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`): mu_x, b, R.
+    sidewall : Sidewall
+        The sidewall (:class:`tyrewave.parameters.Sidewall`), its dynamic mass at theta_0.
+    hub_mass : float, optional
+        M [kg], >= 0; P2's 30 kg by default.
+
+    Returns
+    -------
+    float
+        m_rig [kg]: ``F / a`` at the pad far below the wheel hop, and ``F_hub / F -> M / m_rig``.
+    """
+    M = _hub(hub_mass)
+    if M is None:
+        raise ValueError(f"hub_mass must be a mass >= 0 [kg] (the free hub), got {hub_mass!r}")
+    m_dyn = float(_sidewall.dynamic_mass(_sidewall.equilibrium_angle(sidewall), sidewall))
+    L = 2 * np.pi * belt.radius
+    return float(M + belt.mass_per_area * belt.width * L + m_dyn * L)
 
 
 def cavity_frequencies(belt, sidewall, n_max=3, *, speed_of_sound=SPEED_OF_SOUND_AIR):

@@ -284,7 +284,8 @@ def ring_p2_fig20(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, pressure_b
 
     :func:`tyrewave.ring.input_accelerance` beside P2's model (the pad on the infinite belt,
     :func:`tyrewave.coupled.input_accelerance`), with the stiffness line ``omega^2 / K`` of the stiffness P2
-    measured under the pad and the mass line of the whole rig moving as one body, ``1 / (M + m_belt + m_pad)``
+    measured under the pad and the mass line of the whole rig moving as one body, ``1 / (m_rig + m_pad)``
+    (:func:`tyrewave.ring.rig_mass`: hub, belt and the sidewalls' share; the pad beyond the belt under it)
     (hub, belt ring ``mu_x b 2 pi R`` and the pad's mass beyond the belt under it), to which the closed belt tends
     far below the wheel hop.
 
@@ -316,8 +317,7 @@ def ring_p2_fig20(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, pressure_b
     pad = dict(pad_mass=pad_mass, pad_diameter=pad_diameter)
     closed = _ring.input_accelerance(w, b, s, hub_mass=hub_mass, **pad)
     infinite = _coupled.input_accelerance(w, b, s, **pad)
-    rig_mass = hub_mass + b.mass_per_area * b.width * 2 * np.pi * b.radius + max(
-        pad_mass - b.mass_per_area * b.width * pad_diameter, 0.0)
+    rig_mass = _ring.rig_mass(b, s, hub_mass=hub_mass) + max(pad_mass - b.mass_per_area * b.width * pad_diameter, 0.0)
     unit = "m/s^2/N"
     curves = (
         Curve(_CLOSED.format(M=hub_mass), unit, np.abs(closed), style(SOLID)),
