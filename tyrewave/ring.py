@@ -84,10 +84,11 @@ METHODS = ("modes", "images")
 #: Default number of ring orders of the modal sum (n = 0 ... n_modes).
 N_MODES = 200
 
-#: The step of ln f of the natural frequencies' scan for sign changes (300 points a decade), and the steps of
-#: the Illinois method that refines each sign change (it converges superlinearly: 12 steps reach round-off
-#: from a bracket 0.8 % wide).
-_SCAN_STEP = np.log(10.0) / 300
+#: The step of ln f of the natural frequencies' scan for sign changes (120 points a decade: roots of one order
+#: closer than 2 % apart, which only the straightened sidewall's resonances bring, can hide from it), and the
+#: steps of the Illinois method that refines each sign change (it converges superlinearly: 14 steps reach
+#: round-off from a bracket 2 % wide).
+_SCAN_STEP = np.log(10.0) / 120
 _ILLINOIS_STEPS = 14
 
 
