@@ -208,8 +208,9 @@ def wheel_hop_0bar(hub_mass=HUB_MASS, pressure=0.0):
     how="as above, {pressure:.0f bar}",
     note="Here the ring's hop lies below P2 (66)'s ({ring_hop_66_2bar:.1f} Hz, tyre_test's P2-5-wheel-hop-2bar): "
          "the stiffness under the pad is P2 (65)'s to {ring_pad_spread_2bar:.1%}, but at the hop the pad stands "
-         "still and the belt swings with the hub, so its {ring_tyre_mass:.2g} kg add to the hub's mass; (66) with "
-         "that mass added gives {ring_hop_66_2bar_tyre:.1f} Hz.",
+         "still and the tyre swings with the hub, so the belt and the sidewalls' share of their radial inertia, "
+         "{ring_tyre_mass:.2g} kg (ring.rig_mass less the hub), add to the hub's mass; (66) with that mass added "
+         "gives {ring_hop_66_2bar_tyre:.1f} Hz.",
 )
 def wheel_hop_2bar(hub_mass=HUB_MASS, pressure=2 * BAR):
     return _ring.wheel_hop_frequency(*_at(pressure), hub_mass=hub_mass)
@@ -378,7 +379,7 @@ def _ring_hop_66_2bar_tyre():
 
 @fact
 def _ring_tyre_mass():
-    return TABLE_1.mass_per_area * TABLE_1.width * 2 * np.pi * TABLE_1.radius
+    return _ring.rig_mass(*_at(2 * BAR), hub_mass=HUB_MASS) - HUB_MASS
 
 
 # -- the explanations the chapter's notes share (EXPLANATIONS) ---------------------------------------------
