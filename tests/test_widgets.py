@@ -234,7 +234,10 @@ def test_ring_explorer_controls_reach_the_rig_and_move_the_ring_orders():
     w = 2 * np.pi * ex.f
     for line, ratio in zip(ex.lines, (ring.acceleration_ratio, ring.hub_acceleration_ratio, ring.hub_force_ratio),
                            strict=True):
-        assert_allclose(line.get_ydata(), np.abs(ratio(w, b, s, hub_mass=60.0)), rtol=1e-10)
+        assert_allclose(line.get_ydata(), np.abs(ratio(w, b, s, hub_mass=60.0, n_modes=widgets.EXPLORER_ORDERS)),
+                        rtol=1e-10)
+        # and the explorer's 40 orders of curvature corrections are the chapter's 200 to within 2e-3
+        assert_allclose(line.get_ydata(), np.abs(ratio(w, b, s, hub_mass=60.0)), rtol=2e-3)
     expected = fring.ring_rig(f=ex.f[:2], pressure_bar=1.0, hub_mass=60.0, loss_factor=0.08).marks
     assert [label for _, label in ex.spec.marks] == [label for _, label in expected]
     assert_allclose([x for x, _ in ex.spec.marks], [x for x, _ in expected])  # NaN where not drawn, in both
