@@ -27,6 +27,7 @@ COVERED = [
     "tyrewave.conventions", "tyrewave.parameters", "tyrewave.measurement", "tyrewave.derivations",
     "tyrewave.audit", "tyrewave.report", "tyrewave.analysis", "tyrewave._validate", "tyrewave.figures",
     "tyrewave.widgets", "tyrewave.claims", "tyrewave.__main__", "tyrewave.safe", "tyrewave.ring",
+    "tyrewave.open_parameters",
 ]
 
 #: Modules with no public function (data and classes only): when one gains a function, it moves to COVERED.

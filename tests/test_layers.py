@@ -11,7 +11,7 @@ import tyrewave
 
 #: The layers of the README's architecture section, bottom up; a subpackage's modules are in its layer.
 LAYERS = {
-    1: {"conventions", "_validate", "parameters", "analysis"},
+    1: {"conventions", "_validate", "parameters", "analysis", "open_parameters"},
     2: {"foundation", "belt", "crossbelt", "sidewall", "coupled", "measurement", "safe", "ring"},
     3: {"derivations", "errata", "audit", "claims"},
     4: {"figures", "widgets", "report", "__main__"},
