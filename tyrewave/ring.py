@@ -86,10 +86,10 @@ N_MODES = 200
 
 #: The step of ln f of the natural frequencies' scan for sign changes (120 points a decade: roots of one order
 #: closer than 2 % apart, which only the straightened sidewall's resonances bring, can hide from it), and the
-#: steps of the Illinois method that refines each sign change (it converges superlinearly: 14 steps reach
-#: round-off from a bracket 2 % wide).
+#: steps of the Illinois method that refines each sign change (it converges superlinearly: 10 steps reach
+#: 1e-11 from a bracket 2 % wide, on every configuration of tests/test_ring.py; 8 do not).
 _SCAN_STEP = np.log(10.0) / 120
-_ILLINOIS_STEPS = 14
+_ILLINOIS_STEPS = 10
 
 
 # ---------------------------------------------------------------------------------------------------------

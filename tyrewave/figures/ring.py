@@ -492,16 +492,24 @@ def _lossless(belt, sidewall):
     return belt.lossless(), replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0)
 
 
+#: The sidewall model of the marks' natural frequencies: the curved membrane (P2 section 2) at every order. Below
+#: the sidewall's ring frequency it is the rig's own; above it the marks are the belt's roots on the membrane
+#: continued, not the straightened sidewall's own resonances (:func:`tyrewave.ring.natural_frequencies`), and
+#: they are shown only where the modal overlap is below 1. It is also the faster search, for the explorer.
+_MARKS_MODEL = "below"
+
+
 @lru_cache(maxsize=256)
 def _held_orders(belt, sidewall, n_max):
     """Natural frequencies [Hz] of the curved ring on its sidewalls, hub held, orders 0 ... n_max (lossless rig)."""
-    return tuple(_ring.natural_frequencies(belt, n_max, sidewall=sidewall, curvature=True))
+    return tuple(_ring.natural_frequencies(belt, n_max, sidewall=sidewall, curvature=True, model=_MARKS_MODEL))
 
 
 @lru_cache(maxsize=256)
 def _hub_order(belt, sidewall, hub_mass):
     """Natural frequency [Hz] of order 1 of the curved ring with the free hub (lossless rig)."""
-    return float(_ring.natural_frequencies(belt, 1, sidewall=sidewall, curvature=True, hub_mass=hub_mass)[1])
+    return float(_ring.natural_frequencies(belt, 1, sidewall=sidewall, curvature=True, hub_mass=hub_mass,
+                                           model=_MARKS_MODEL)[1])
 
 
 @lru_cache(maxsize=256)
