@@ -81,6 +81,7 @@ __all__ = [
     "cut_on_frequency",
     "belt_sidewall_resonance", "gap_frequencies", "attenuation", "pad_stiffness", "hub_acceleration_ratio",
     "wheel_hop_frequency", "input_accelerance", "local_stiffness", "hub_force_ratio", "band_attenuation",
+    "added_pad_mass",
 ]
 
 MODELS = ("switch", "below", "above")
@@ -651,7 +652,7 @@ def winkler_resonance(belt, sidewall, *, mass_form=None):
 
 
 def _lossless(belt, sidewall):
-    return belt.lossless(), replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0)
+    return belt.lossless(), sidewall.lossless()
 
 
 @_validate.keyword_only("m", ("belt", "sidewall", "m"))
@@ -799,7 +800,7 @@ def gap_frequencies(sidewall):
     f_low, f_high : float
         The edges of the band [Hz].
     """
-    s = replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0)
+    s = sidewall.lossless()
     def phase(f):
         return float(_sidewall.out_of_plane_wavenumbers(2 * np.pi * f, s)[0].real) * s.length - np.pi
     f_hi = 1.0
@@ -954,6 +955,32 @@ def pad_stiffness(omega, sidewall, *, pad_diameter=PAD_DIAMETER, model="switch",
     d = _pad(pad_diameter)
     _, *K = _two_port(omega, sidewall, model, bending)
     return tuple(2 * d * k for k in K)
+
+
+def added_pad_mass(belt, *, pad_mass=PAD_MASS, pad_diameter=PAD_DIAMETER):
+    """The mass the pad adds to the belt under it [kg]: ``max(m_p - mu_x b b_p, 0)``.
+
+    P2's 0.66 kg is "the honeycomb pad and the belt with immediate contact" (section 5): the belt under the
+    pad, mu_x b b_p, is already in the belt's mobility.
+
+    Parameters
+    ----------
+    belt : Belt
+        The belt (:class:`tyrewave.parameters.Belt`): mu_x [kg/m^2] and b [m].
+    pad_mass : float, optional
+        m_p of the pad with the belt in contact [kg], >= 0; the rig's :data:`PAD_MASS` = 0.66 kg by default.
+    pad_diameter : float, optional
+        b_p [m], > 0; the rig's :data:`PAD_DIAMETER` = 0.15 m by default.
+
+    Returns
+    -------
+    float
+        The added mass [kg], >= 0.
+    """
+    mp = float(pad_mass)
+    if not np.isfinite(mp) or mp < 0:
+        raise ValueError(f"pad_mass must be a mass >= 0 [kg], got {pad_mass!r}")
+    return max(mp - belt.mass_per_area * belt.width * _pad(pad_diameter), 0.0)
 
 
 def _hub_mass(hub_mass):
@@ -1118,11 +1145,8 @@ def input_accelerance(omega, belt, sidewall, *, pad_mass=PAD_MASS, pad_diameter=
     """
     method = options.pop("method", "roots")
     opt = _options(options, "input_accelerance", also=("method",))
-    mp = float(pad_mass)
-    if not np.isfinite(mp) or mp < 0:
-        raise ValueError(f"pad_mass must be a mass >= 0 [kg], got {pad_mass!r}")
+    extra = added_pad_mass(belt, pad_mass=pad_mass, pad_diameter=pad_diameter)
     w = _validate.frequency(omega)
-    extra = max(mp - belt.mass_per_area * belt.width * _pad(pad_diameter), 0.0)
     Y = _mobility(w, belt, sidewall, 0, [0.0], method, opt)[..., 0] / belt.width
     with np.errstate(divide="ignore", invalid="ignore"):
         A = 1j * w / (1.0 / Y + 1j * w * extra)

@@ -280,6 +280,10 @@ class Sidewall:
         for name in ("pressure", "bending_loss_factor", "tension_loss_factor"):
             _check(name, getattr(self, name), low_open=False)
 
+    def lossless(self):
+        """The same sidewall with both loss factors zero."""
+        return replace(self, bending_loss_factor=0.0, tension_loss_factor=0.0)
+
     @property
     def mass_per_area(self):
         """mu_s = rho_s t_s [kg/m^2]."""

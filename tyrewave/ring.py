@@ -552,9 +552,7 @@ def point_mobility(omega, belt, x, *, m=0, sidewall=None, method="modes", curvat
 
 
 def _lossless(belt, sidewall):
-    from dataclasses import replace
-    return belt.lossless(), (None if sidewall is None else
-                             replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0))
+    return belt.lossless(), (None if sidewall is None else sidewall.lossless())
 
 
 def _flat_omega2(belt, k, K):
@@ -961,16 +959,11 @@ def input_accelerance(omega, belt, sidewall, *, pad_mass=PAD_MASS, pad_diameter=
     ndarray of complex, shape of omega
         a / F [m s^-2 / N] under ``exp(+i omega t)``: ``1 / (M + m_tyre)`` far below the wheel hop.
     """
-    mp, bp = float(pad_mass), float(pad_diameter)
-    if not (np.isfinite(mp) and mp >= 0):
-        raise ValueError(f"pad_mass must be a mass >= 0 [kg], got {pad_mass!r}")
-    if not (np.isfinite(bp) and bp > 0):
-        raise ValueError(f"pad_diameter must be a positive length [m], got {pad_diameter!r}")
+    extra = _coupled.added_pad_mass(belt, pad_mass=pad_mass, pad_diameter=pad_diameter)
     orders = _rig(omega, belt, sidewall, hub_mass, curvature, n_modes, tangential_stiffness, membrane_stiffness,
                   options)
     w = orders.w
     Y = 1j * w * orders.displacement(np.zeros(1), method)[..., 0] / belt.width
-    extra = max(mp - belt.mass_per_area * belt.width * bp, 0.0)
     return 1j * w / (1.0 / Y + 1j * w * extra)
 
 

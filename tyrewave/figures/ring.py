@@ -317,7 +317,7 @@ def ring_p2_fig20(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, pressure_b
     pad = dict(pad_mass=pad_mass, pad_diameter=pad_diameter)
     closed = _ring.input_accelerance(w, b, s, hub_mass=hub_mass, **pad)
     infinite = _coupled.input_accelerance(w, b, s, **pad)
-    rig_mass = _ring.rig_mass(b, s, hub_mass=hub_mass) + max(pad_mass - b.mass_per_area * b.width * pad_diameter, 0.0)
+    rig_mass = _ring.rig_mass(b, s, hub_mass=hub_mass) + _coupled.added_pad_mass(b, **pad)
     unit = "m/s^2/N"
     curves = (
         Curve(_CLOSED.format(M=hub_mass), unit, np.abs(closed), style(SOLID)),
@@ -489,7 +489,7 @@ def ring_p2_fig24(belt=TABLE_1, sidewall=SIDEWALL_TABLE_1, f=None, *, pressures_
 
 def _lossless(belt, sidewall):
     """The rig without loss (the natural frequencies do not depend on it): the key of the caches below."""
-    return belt.lossless(), replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0)
+    return belt.lossless(), sidewall.lossless()
 
 
 #: The sidewall model of the marks' natural frequencies: the curved membrane (P2 section 2) at every order. Below

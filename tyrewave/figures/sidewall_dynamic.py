@@ -55,7 +55,7 @@ def p2_fig11(sidewall=SIDEWALL_TABLE_1, f=None):
     """
     f = spectrum_axis(f, 10.0, 1.0e4, 400)
     w = 2 * np.pi * f
-    k = _sidewall.out_of_plane_wavenumbers(w, replace(sidewall, bending_loss_factor=0.0, tension_loss_factor=0.0))
+    k = _sidewall.out_of_plane_wavenumbers(w, sidewall.lossless())
     kt = w / _sidewall.tension_wave_speed(sidewall)
     kb = (w**2 * sidewall.mass_per_area / sidewall.bending_stiffness) ** 0.25
     curves = (
